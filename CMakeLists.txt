@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(magsim VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the speed targets in bench/ are defined for this build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MAGSIM_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+option(MAGSIM_WITH_MPI "Build the MPI Monte Carlo driver (OpenMPI)" OFF)
+option(MAGSIM_BUILD_TESTS "Build the unit tests" ON)
+option(MAGSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MAGSIM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Where the coefficient files are looked for when neither --data-dir nor MAGSIM_DATA_DIR is given.
+set(MAGSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(fieldmodels)
+add_subdirectory(dynamics)
+add_subdirectory(control)
+add_subdirectory(sim)
+
+if(MAGSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(MAGSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# control: PD law and actuator allocation

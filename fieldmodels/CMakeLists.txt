@@ -1,0 +1,13 @@
+add_library(magsim_fieldmodels
+  time.cpp
+  coefficients.cpp
+  coefficient_files.cpp
+  model_catalog.cpp
+  spherical_harmonic.cpp
+  field_model.cpp
+  frames.cpp
+  simplified_dipole.cpp
+)
+target_include_directories(magsim_fieldmodels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(magsim_fieldmodels PUBLIC Eigen3::Eigen)
+target_compile_definitions(magsim_fieldmodels PRIVATE MAGSIM_SOURCE_DIR="${MAGSIM_SOURCE_DIR}")

@@ -1,0 +1,97 @@
+#include "frames.hpp"
+
+#include <cmath>
+
+#include "constants.hpp"
+
+namespace magsim {
+namespace {
+
+constexpr double kA = kWgs84SemiMajorAxis_m;
+constexpr double kE2 = kWgs84Flattening * (2.0 - kWgs84Flattening);  // first eccentricity squared
+
+}  // namespace
+
+Eigen::Vector3d GeodeticToEcef(const GeodeticPosition& p) {
+  const double sl = std::sin(p.latitude_rad), cl = std::cos(p.latitude_rad);
+  const double prime_vertical = kA / std::sqrt(1.0 - kE2 * sl * sl);
+  const double rho = (prime_vertical + p.height_m) * cl;
+  return {rho * std::cos(p.longitude_rad), rho * std::sin(p.longitude_rad),
+          (prime_vertical * (1.0 - kE2) + p.height_m) * sl};
+}
+
+GeodeticPosition EcefToGeodetic(const Eigen::Vector3d& r) {
+  const double rho = std::hypot(r.x(), r.y());
+  const double lon = std::atan2(r.y(), r.x());
+  if (rho == 0.0) {
+    const double b = kA * (1.0 - kWgs84Flattening);
+    return {std::copysign(kPi / 2.0, r.z()), lon, std::fabs(r.z()) - b};
+  }
+  // Fixed-point iteration on tan(latitude) in the form that converges for every height
+  // (φ ← atan(z / (ρ (1 − e² N/(N + h))))); stops when the latitude no longer changes.
+  double lat = std::atan2(r.z(), rho * (1.0 - kE2));
+  double height = 0.0;
+  for (int i = 0; i < 50; ++i) {
+    const double sl = std::sin(lat);
+    const double prime_vertical = kA / std::sqrt(1.0 - kE2 * sl * sl);
+    const double cl = std::cos(lat);
+    // The height from whichever of ρ, z is better conditioned at this latitude.
+    height = std::fabs(cl) > 0.5 ? rho / cl - prime_vertical : r.z() / sl - prime_vertical * (1.0 - kE2);
+    const double next = std::atan2(r.z(), rho * (1.0 - kE2 * prime_vertical / (prime_vertical + height)));
+    if (std::fabs(next - lat) < 1e-15) {
+      lat = next;
+      break;
+    }
+    lat = next;
+  }
+  const double sl = std::sin(lat), cl = std::cos(lat);
+  const double prime_vertical = kA / std::sqrt(1.0 - kE2 * sl * sl);
+  height = std::fabs(cl) > 0.5 ? rho / cl - prime_vertical : r.z() / sl - prime_vertical * (1.0 - kE2);
+  return {lat, lon, height};
+}
+
+Eigen::Vector3d GeocentricToEcef(const GeocentricPosition& p) {
+  const double cl = std::cos(p.latitude_rad);
+  return {p.radius_m * cl * std::cos(p.longitude_rad), p.radius_m * cl * std::sin(p.longitude_rad),
+          p.radius_m * std::sin(p.latitude_rad)};
+}
+
+GeocentricPosition EcefToGeocentric(const Eigen::Vector3d& r) {
+  return {std::atan2(r.z(), std::hypot(r.x(), r.y())), std::atan2(r.y(), r.x()), r.norm()};
+}
+
+Eigen::Matrix3d R_NE(double lat, double lon) {
+  const double sl = std::sin(lat), cl = std::cos(lat), so = std::sin(lon), co = std::cos(lon);
+  Eigen::Matrix3d R;
+  R << -sl * co, -sl * so, cl,  // north
+      -so, co, 0.0,             // east
+      -cl * co, -cl * so, -sl;  // down
+  return R;
+}
+
+Eigen::Matrix3d R_IE(double gmst_rad) {
+  const double c = std::cos(gmst_rad), s = std::sin(gmst_rad);
+  Eigen::Matrix3d R;
+  R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return R;
+}
+
+Eigen::Vector3d GeocentricNedFromSpherical(const SphericalField& B) { return {-B.B_theta_T, B.B_phi_T, -B.B_r_T}; }
+
+Eigen::Vector3d GeodeticNedFromSpherical(const SphericalField& B, double geodetic_latitude_rad,
+                                         double geocentric_latitude_rad) {
+  const double eps = geodetic_latitude_rad - geocentric_latitude_rad;
+  const double ce = std::cos(eps), se = std::sin(eps);
+  return {-B.B_theta_T * ce - B.B_r_T * se, B.B_phi_T, B.B_theta_T * se - B.B_r_T * ce};
+}
+
+MagneticElements ElementsFromNed(const Eigen::Vector3d& B) {
+  MagneticElements e;
+  e.horizontal_T = std::hypot(B.x(), B.y());
+  e.total_T = B.norm();
+  e.inclination_rad = std::atan2(B.z(), e.horizontal_T);
+  e.declination_rad = std::atan2(B.y(), B.x());
+  return e;
+}
+
+}  // namespace magsim

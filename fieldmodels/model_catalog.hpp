@@ -1,0 +1,29 @@
+#pragma once
+/// Finds coefficient files by model name (`IGRF14`, `WMM2025`, …) or path.
+///
+/// Search order for a name: `--data-dir` (the explicit argument), then $MAGSIM_DATA_DIR, then
+/// `<repo>/data` (git-ignored, for users who download the files), then `<repo>/../shared/data`.
+/// In each directory the file is looked for as `igrf/NAME.SHC`, `wmm/NAME.COF`, `NAME.SHC`, `NAME.COF`
+/// (names compare case-insensitively).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coefficients.hpp"
+
+namespace magsim {
+
+/// The directories searched, in order; `explicit_dir` may be empty.
+std::vector<std::string> DataSearchPath(const std::string& explicit_dir);
+
+/// True when `name_or_path` names a file (contains a path separator or ends in .SHC/.COF).
+bool LooksLikePath(const std::string& name_or_path);
+
+/// Resolves a model name or path to an existing file; throws InputError listing every place tried.
+std::string ResolveModelFile(const std::string& name_or_path, const std::string& explicit_dir = "");
+
+/// Resolves and reads; files are parsed once per process and shared.
+std::shared_ptr<const CoefficientModel> LoadModel(const std::string& name_or_path,
+                                                  const std::string& explicit_dir = "");
+
+}  // namespace magsim

@@ -1,0 +1,65 @@
+#pragma once
+/// Direct evaluation of the spherical-harmonic main field B = −∇V (paper Eqs. 4–5, 12) in Schmidt
+/// semi-normalisation, from an Earth-fixed position.
+///
+/// Formulation (why it has no pole singularity and no trig or pow calls): write the Schmidt
+/// function as P_n^m(cos θ) = sin^m θ · Q_n^m(cos θ), with Q a polynomial obtained by the standard
+/// three-term recursion in n, and carry sin^m θ · (cos mφ, sin mφ) = Re/Im((x + i y)/r)^m, which are
+/// polynomials in the Cartesian position. The 1/sin θ of B_φ (Eq. 5) then cancels analytically
+/// against one power of sin^m θ, so B is finite and continuous at θ = 0, π. Powers (a/r)^(n+2) are
+/// built by multiplication. Accuracy: agrees with the official WMM test values to < 0.06 nT (tests).
+///
+/// Evaluation never throws and never allocates; the constructor does all table work.
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "coefficients.hpp"
+
+namespace magsim {
+
+/// Field in local geocentric spherical components (frame S of docs/CONVENTIONS.md).
+struct SphericalField {
+  double B_r_T{0.0};      ///< radial (up) [T]
+  double B_theta_T{0.0};  ///< along +θ̂ (south) [T]
+  double B_phi_T{0.0};    ///< along +φ̂ (east) [T]
+};
+
+class SphericalHarmonicField {
+ public:
+  /// Uses degrees 1..degree of `coefficients` (degree ≤ coefficients.degree).
+  SphericalHarmonicField(const GaussCoefficients& coefficients, int degree);
+
+  int degree() const { return degree_; }
+
+  /// B in ECEF [T] at ECEF position r_E [m] (r_E ≠ 0).
+  Eigen::Vector3d FieldEcef(const Eigen::Vector3d& r_E_m) const;
+
+  /// Same, in geocentric spherical components at the same point. At the poles (x = y = 0) the
+  /// θ̂/φ̂ basis is the one of longitude 0.
+  SphericalField FieldSpherical(const Eigen::Vector3d& r_E_m) const;
+
+  /// Many points at once (vectorised across points); the spans must have equal size.
+  void FieldEcefBatch(std::span<const Eigen::Vector3d> r_E_m, std::span<Eigen::Vector3d> B_E_T) const;
+
+  /// Structure-of-arrays batch: x, y, z [m] in, Bx, By, Bz [T] out, all of length `count`.
+  void FieldEcefBatch(std::size_t count, const double* x_m, const double* y_m, const double* z_m, double* Bx_T,
+                      double* By_T, double* Bz_T) const;
+
+  /// Tables laid out per order m, contiguous in n = m..N (index offset(m) + n − m).
+  struct Tables {
+    int degree{0};
+    std::vector<int> offset;      // per m
+    std::vector<double> g, h;     // [T]
+    std::vector<double> g_np1, h_np1;  // (n + 1)·g, (n + 1)·h [T]
+    std::vector<double> alpha, beta;   // Q_n^m = α t Q_{n−1}^m − β Q_{n−2}^m
+    std::vector<double> q_mm;          // Q_m^m (per m)
+  };
+
+ private:
+  int degree_;
+  Tables tables_;
+};
+
+}  // namespace magsim

@@ -1,0 +1,33 @@
+#pragma once
+/// An output file that appears under its final name only when complete: data goes to a temporary
+/// file beside the target, Commit() flushes and renames it (atomic on POSIX), and a destructor
+/// without Commit() — an error or exception path — removes the temporary. A crash leaves at most a
+/// `.tmp` file, never a half-written target.
+#include <fstream>
+#include <string>
+
+namespace magsim {
+
+class AtomicOutputFile {
+ public:
+  explicit AtomicOutputFile(std::string path);
+  ~AtomicOutputFile();
+  AtomicOutputFile(const AtomicOutputFile&) = delete;
+  AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
+
+  std::ostream& stream() { return out_; }
+  /// Throws InputError if the data could not be written or renamed.
+  void Commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string temp_path_;
+  std::ofstream out_;
+  bool committed_{false};
+};
+
+/// Shortest text that reads back as exactly the same double (std::to_chars).
+std::string FormatDouble(double value);
+
+}  // namespace magsim

@@ -1,0 +1,185 @@
+#include "field_command.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "fieldmodels/constants.hpp"
+#include "fieldmodels/field_model.hpp"
+#include "fieldmodels/frames.hpp"
+#include "fieldmodels/input_error.hpp"
+#include "fieldmodels/model_catalog.hpp"
+#include "sim/atomic_file.hpp"
+
+namespace magsim {
+namespace {
+
+struct Row {
+  std::string text;  // the input line as given (echoed)
+  double year;
+  double lat_deg, lon_deg, height_or_radius_km;
+};
+
+std::string Trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    cells.push_back(Trim(std::string_view(line).substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodetic) {
+  const std::string expected =
+      geodetic ? "decimal_year,latitude_deg,longitude_deg,altitude_km" : "decimal_year,latitude_deg,longitude_deg,radius_km";
+  std::string line;
+  int line_number = 0;
+  bool have_header = false;
+  std::vector<Row> rows;
+  auto fail = [&](const std::string& rule) { throw InputError(name + ":" + std::to_string(line_number) + ": " + rule); };
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (Trim(line).empty()) continue;
+    const auto cells = SplitCsv(line);
+    if (!have_header) {
+      std::string header;
+      for (std::size_t i = 0; i < cells.size(); ++i) header += (i ? "," : "") + cells[i];
+      if (header != expected) {
+        fail("header \"" + header + "\" does not match the expected \"" + expected + "\" for --coords " +
+             (geodetic ? "geodetic" : "geocentric"));
+      }
+      have_header = true;
+      continue;
+    }
+    if (cells.size() != 4) fail("expected 4 comma-separated values, found " + std::to_string(cells.size()));
+    double v[4];
+    static constexpr const char* kNames[4] = {"decimal_year", "latitude_deg", "longitude_deg", "altitude/radius"};
+    for (int i = 0; i < 4; ++i) {
+      const auto& c = cells[i];
+      const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v[i]);
+      if (c.empty() || ec != std::errc() || ptr != c.data() + c.size() || !std::isfinite(v[i])) {
+        fail(std::string(i == 3 ? expected.substr(expected.rfind(',') + 1) : kNames[i]) + " = \"" + c +
+             "\": not a finite number");
+      }
+    }
+    if (v[1] < -90.0 || v[1] > 90.0) fail("latitude_deg = " + cells[1] + ": must be within [-90, 90]");
+    if (geodetic && v[3] <= -6000.0) fail("altitude_km = " + cells[3] + ": must be above -6000 km");
+    if (!geodetic && v[3] <= 0.0) fail("radius_km = " + cells[3] + ": must be > 0");
+    rows.push_back({Trim(line), v[0], v[1], v[2], v[3]});
+  }
+  if (in.bad()) fail("read error");
+  if (!have_header) throw InputError(name + ": empty input (expected the header line \"" + expected + "\")");
+  return rows;
+}
+
+}  // namespace
+
+void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::string& input_name,
+                     std::ostream& out) {
+  if (o.coords != "geodetic" && o.coords != "geocentric") {
+    throw InputError("--coords " + o.coords + ": must be geodetic or geocentric");
+  }
+  if (o.degree != 0 && !o.kind.empty()) throw InputError("--degree and --kind are mutually exclusive");
+  const bool geodetic = o.coords == "geodetic";
+  const FieldKind kind = o.degree != 0 ? FieldKind::kDegree
+                         : o.kind.empty() ? FieldKind::kReference
+                                          : ParseFieldKind(o.kind, "--kind");
+  if (kind == FieldKind::kReference && !o.kind.empty()) {
+    throw InputError("--kind reference: omit --kind to use the full reference model");
+  }
+  if (kind == FieldKind::kDegree && o.degree < 1) throw InputError("--degree " + std::to_string(o.degree) + ": must be ≥ 1");
+  GeomagneticField field(LoadModel(o.model, o.data_dir), kind, o.degree,
+                         o.allow_outside_validity ? ValidityPolicy::kWarnAndExtrapolate : ValidityPolicy::kReject);
+  const std::vector<Row> rows = ReadRows(in, input_name, geodetic);
+
+  out << (geodetic ? "decimal_year,latitude_deg,longitude_deg,altitude_km"
+                   : "decimal_year,latitude_deg,longitude_deg,radius_km")
+      << ",north_nT,east_nT,down_nT,horizontal_nT,total_nT,inclination_deg,declination_deg\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& row = rows[i];
+    try {
+      field.SetDecimalYear(row.year);
+    } catch (const InputError& e) {
+      // Name the row: the year came from it.
+      throw InputError(input_name + ": row " + std::to_string(i + 1) + ": decimal_year = " + FormatDouble(row.year) +
+                       ": " + e.what());
+    }
+    const double lat = row.lat_deg * kDegToRad, lon = row.lon_deg * kDegToRad;
+    Eigen::Vector3d r_E;
+    if (geodetic) {
+      r_E = GeodeticToEcef({lat, lon, row.height_or_radius_km * 1000.0});
+    } else {
+      r_E = GeocentricToEcef({lat, lon, row.height_or_radius_km * 1000.0});
+    }
+    const Eigen::Vector3d B_N = R_NE(lat, lon) * field.FieldEcef(r_E);
+    const MagneticElements e = ElementsFromNed(B_N);
+    out << row.text;
+    for (double v : {B_N.x() * kNanoteslaPerTesla, B_N.y() * kNanoteslaPerTesla, B_N.z() * kNanoteslaPerTesla,
+                     e.horizontal_T * kNanoteslaPerTesla, e.total_T * kNanoteslaPerTesla,
+                     e.inclination_rad * kRadToDeg, e.declination_rad * kRadToDeg}) {
+      out << ',' << FormatDouble(v);
+    }
+    out << '\n';
+  }
+}
+
+void AddFieldSubcommand(CLI::App& app) {
+  auto options = std::make_shared<FieldCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("field", "Evaluate a geomagnetic field model at the points of a CSV file");
+  cmd->footer(
+      "Input CSV (stdin by default) starts with the header\n"
+      "  decimal_year,latitude_deg,longitude_deg,altitude_km   (--coords geodetic, WGS-84)\n"
+      "  decimal_year,latitude_deg,longitude_deg,radius_km     (--coords geocentric)\n"
+      "Output CSV repeats the input columns and adds north_nT,east_nT,down_nT,horizontal_nT,total_nT,\n"
+      "inclination_deg,declination_deg in the NED frame of the input coordinates.\n"
+      "Example:\n"
+      "  printf 'decimal_year,latitude_deg,longitude_deg,altitude_km\\n2025.5,51.5,-0.1,500\\n' |\n"
+      "    magsim field --model IGRF14");
+  cmd->add_option("--model", options->model, "Model name (IGRF12, IGRF13, IGRF14, WMM2010 … WMM2025) or a .SHC/.COF path")
+      ->required();
+  auto* degree = cmd->add_option("--degree", options->degree, "Truncate the expansion at degree N");
+  cmd->add_option("--kind", options->kind, "Named truncation: centered_dipole, dipole, quadrupole, octupole, sedecimupole")
+      ->excludes(degree);
+  cmd->add_option("--coords", options->coords, "Input coordinates: geodetic (default) or geocentric")
+      ->check(CLI::IsMember({"geodetic", "geocentric"}));
+  cmd->add_option("--data-dir", options->data_dir, "Directory holding igrf/ and wmm/ (searched first)");
+  cmd->add_option("--input", options->input, "Input CSV file (default: stdin)");
+  cmd->add_option("--output", options->output, "Output CSV file (default: stdout); written only if every row is valid");
+  cmd->add_flag("--allow-outside-validity", options->allow_outside_validity,
+                "Extrapolate outside the model's validity window (with a warning) instead of failing");
+  cmd->callback([options] {
+    std::ifstream file;
+    std::istream* in = &std::cin;
+    std::string input_name = "<stdin>";
+    if (options->input != "-") {
+      file.open(options->input, std::ios::binary);
+      if (!file) throw InputError(options->input + ": cannot open input file");
+      in = &file;
+      input_name = options->input;
+    }
+    if (options->output == "-") {
+      RunFieldCommand(*options, *in, input_name, std::cout);
+      std::cout.flush();
+      return;
+    }
+    AtomicOutputFile out(options->output);
+    RunFieldCommand(*options, *in, input_name, out.stream());
+    out.Commit();
+  });
+}
+
+}  // namespace magsim

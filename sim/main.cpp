@@ -1,0 +1,28 @@
+// magsim: the command-line entry point. It only parses and dispatches; each subcommand lives in its
+// own file and registers itself here.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "fieldmodels/input_error.hpp"
+#include "sim/field_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"magsim — closed-loop magnetic attitude-control simulator for LEO spacecraft"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "magsim 0.1.0");
+  magsim::AddFieldSubcommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const magsim::InputError& e) {
+    std::fprintf(stderr, "magsim: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "magsim: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,1 @@
+# tests for control/ (magsim_add_test)

@@ -1,0 +1,1 @@
+# tests for fieldmodels/ (magsim_add_test)
