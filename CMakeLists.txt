@@ -26,6 +26,18 @@ find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# GeographicLib is a comparator for benchmarks and tests only, never linked into magsim itself.
+# Debian ships a find module instead of a package config; wrap it in an imported target.
+if(MAGSIM_BUILD_TESTS OR MAGSIM_BUILD_BENCH)
+  list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+  find_package(GeographicLib REQUIRED)
+  if(NOT TARGET GeographicLib::GeographicLib)
+    add_library(GeographicLib::GeographicLib INTERFACE IMPORTED)
+    target_link_libraries(GeographicLib::GeographicLib INTERFACE ${GeographicLib_LIBRARIES})
+    target_include_directories(GeographicLib::GeographicLib INTERFACE ${GeographicLib_INCLUDE_DIRS})
+  endif()
+endif()
+
 # Where the coefficient files are looked for when neither --data-dir nor MAGSIM_DATA_DIR is given.
 set(MAGSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -11,3 +11,5 @@ add_library(magsim_fieldmodels
 target_include_directories(magsim_fieldmodels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(magsim_fieldmodels PUBLIC Eigen3::Eigen)
 target_compile_definitions(magsim_fieldmodels PRIVATE MAGSIM_SOURCE_DIR="${MAGSIM_SOURCE_DIR}")
+# sqrt without errno handling: lets the per-lane sqrt of the batch kernel vectorise (errno is never read).
+target_compile_options(magsim_fieldmodels PRIVATE -fno-math-errno)

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "coefficients.hpp"
+#include "constants.hpp"
 
 namespace magsim {
 
@@ -47,14 +48,18 @@ class SphericalHarmonicField {
   void FieldEcefBatch(std::size_t count, const double* x_m, const double* y_m, const double* z_m, double* Bx_T,
                       double* By_T, double* Bz_T) const;
 
-  /// Tables laid out per order m, contiguous in n = m..N (index offset(m) + n − m).
+  /// Row stride of the tables: kMaxDegree + 1 orders rounded up to even (zero padding).
+  static constexpr int kRowStride = (kMaxDegree + 2) & ~1;
+
+  /// Tables indexed by n·kRowStride + m (a row n is contiguous in m, padded with zeros).
   struct Tables {
     int degree{0};
-    std::vector<int> offset;      // per m
-    std::vector<double> g, h;     // [T]
-    std::vector<double> g_np1, h_np1;  // (n + 1)·g, (n + 1)·h [T]
-    std::vector<double> alpha, beta;   // Q_n^m = α t Q_{n−1}^m − β Q_{n−2}^m
-    std::vector<double> q_mm;          // Q_m^m (per m)
+    std::vector<double> g, h;          // [T]
+    std::vector<double> alpha, beta;   // Q_n^m = α t Q_{n−1}^m − β Q_{n−2}^m  (m < n)
+    std::vector<double> g_n, h_n;      // n·g, n·h [T]
+    std::vector<double> g_c, h_c;      // √(n² − m²)·g, √(n² − m²)·h [T]
+    std::vector<double> q_nn;          // Q_n^n, per n
+    std::vector<double> k_g0;          // √(n(n+1)/2) g_n^0 [T], per n
   };
 
  private:
