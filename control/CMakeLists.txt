@@ -1,1 +1,8 @@
-# control: PD law and actuator allocation
+# control: filtered PD law (paper Section 4.5) and actuator allocation (paper Eq. 24, least squares)
+add_library(magsim_control
+  pd_controller.cpp
+  allocation.cpp
+)
+# Repo root on the include path: headers read "control/…"; fieldmodels/input_error.hpp is header-only.
+target_include_directories(magsim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(magsim_control PUBLIC Eigen3::Eigen)

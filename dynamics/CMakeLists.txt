@@ -1,1 +1,10 @@
-# dynamics: orbit, Earth rotation, attitude kinematics, rigid body (filled in by the closed-loop work)
+# dynamics: orbit, attitude kinematics, rigid body with a y reaction wheel, gravity gradient, actuators
+add_library(magsim_dynamics
+  attitude.cpp
+  orbit.cpp
+  rigid_body.cpp
+  gravity_gradient.cpp
+  actuators.cpp
+)
+target_include_directories(magsim_dynamics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(magsim_dynamics PUBLIC Eigen3::Eigen Boost::boost magsim_fieldmodels)

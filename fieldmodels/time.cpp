@@ -57,9 +57,12 @@ double UnixSeconds(UtcTime t) { return t.seconds_since_j2000 + kUnixSecondsAtJ20
   throw InputError(what + " = \"" + std::string(text) + "\": " + rule);
 }
 
-// Reads exactly `width` decimal digits at `pos`.
+// Reads exactly `width` decimal digits at `pos` (no sign: from_chars alone would accept "-1").
 bool ReadDigits(std::string_view s, std::size_t pos, std::size_t width, int& out) {
   if (pos + width > s.size()) return false;
+  for (std::size_t i = pos; i < pos + width; ++i) {
+    if (s[i] < '0' || s[i] > '9') return false;
+  }
   const auto* first = s.data() + pos;
   const auto [ptr, ec] = std::from_chars(first, first + width, out);
   return ec == std::errc() && ptr == first + width;

@@ -1,9 +1,16 @@
 add_library(magsim_sim
   atomic_file.cpp
+  json_writer.cpp
+  yaml_reader.cpp
   field_command.cpp
+  scenario_config.cpp
+  field_source.cpp
+  closed_loop.cpp
+  run_outputs.cpp
+  run_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels CLI11::CLI11)
+target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control CLI11::CLI11 yaml-cpp)
 
 add_executable(magsim main.cpp)
 target_link_libraries(magsim PRIVATE magsim_sim)

@@ -19,6 +19,7 @@ namespace {
 
 struct Row {
   std::string text;  // the input line as given (echoed)
+  int line;          // its line number in the input (for messages)
   double year;
   double lat_deg, lon_deg, height_or_radius_km;
 };
@@ -79,7 +80,7 @@ std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodet
     if (v[1] < -90.0 || v[1] > 90.0) fail("latitude_deg = " + cells[1] + ": must be within [-90, 90]");
     if (geodetic && v[3] <= -6000.0) fail("altitude_km = " + cells[3] + ": must be above -6000 km");
     if (!geodetic && v[3] <= 0.0) fail("radius_km = " + cells[3] + ": must be > 0");
-    rows.push_back({Trim(line), v[0], v[1], v[2], v[3]});
+    rows.push_back({Trim(line), line_number, v[0], v[1], v[2], v[3]});
   }
   if (in.bad()) fail("read error");
   if (!have_header) throw InputError(name + ": empty input (expected the header line \"" + expected + "\")");
@@ -105,19 +106,28 @@ void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::
   GeomagneticField field(LoadModel(o.model, o.data_dir), kind, o.degree,
                          o.allow_outside_validity ? ValidityPolicy::kWarnAndExtrapolate : ValidityPolicy::kReject);
   const std::vector<Row> rows = ReadRows(in, input_name, geodetic);
+  // A year outside the model's validity window is bad input too: reject it before any output.
+  auto set_year = [&](const Row& row) {
+    try {
+      field.SetDecimalYear(row.year);
+    } catch (const InputError& e) {
+      // Name the row: the year came from it.
+      throw InputError(input_name + ":" + std::to_string(row.line) + ": decimal_year = " + FormatDouble(row.year) +
+                       ": " + e.what());
+    }
+  };
+  if (!o.allow_outside_validity) {
+    for (const Row& row : rows) {
+      if (!field.model().IsValidAt(row.year)) set_year(row);
+    }
+  }
 
   out << (geodetic ? "decimal_year,latitude_deg,longitude_deg,altitude_km"
                    : "decimal_year,latitude_deg,longitude_deg,radius_km")
       << ",north_nT,east_nT,down_nT,horizontal_nT,total_nT,inclination_deg,declination_deg\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& row = rows[i];
-    try {
-      field.SetDecimalYear(row.year);
-    } catch (const InputError& e) {
-      // Name the row: the year came from it.
-      throw InputError(input_name + ": row " + std::to_string(i + 1) + ": decimal_year = " + FormatDouble(row.year) +
-                       ": " + e.what());
-    }
+    set_year(row);
     const double lat = row.lat_deg * kDegToRad, lon = row.lon_deg * kDegToRad;
     Eigen::Vector3d r_E;
     if (geodetic) {

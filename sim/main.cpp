@@ -7,12 +7,14 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/field_command.hpp"
+#include "sim/run_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"magsim — closed-loop magnetic attitude-control simulator for LEO spacecraft"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "magsim 0.1.0");
   magsim::AddFieldSubcommand(app);
+  magsim::AddRunSubcommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

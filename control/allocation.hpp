@@ -1,0 +1,35 @@
+#pragma once
+/// Control allocation for rods on x_B, z_B and a wheel on y_B: find m_B = (m_x, 0, m_z) and τ_w with
+///   m_B × B_B + τ_w ŷ = T_c_B,   i.e.   A u = T_c with u = (m_x, m_z, τ_w),
+///   A = [[0, −B_y, 0], [−B_z, B_x, 1], [B_y, 0, 0]].
+/// B_B is the MODEL field in body axes (what the on-board computer believes). Saturation is not done
+/// here (dynamics/actuators.hpp ApplyActuators does it). Pure functions, never throw, never NaN/inf
+/// for finite inputs.
+#include <Eigen/Core>
+
+namespace magsim {
+
+struct AllocationResult {
+  Eigen::Vector3d m_B_Am2{Eigen::Vector3d::Zero()};  ///< commanded dipole, y = 0 [A·m²]
+  double tau_wheel_Nm{0.0};                          ///< commanded wheel motor torque on the body about y_B [N·m]
+  bool near_singular{false};                         ///< |B_y| < fraction · |B|: the solution was regularised
+};
+
+/// Paper Eq. 24 (docs/CONVENTIONS.md "Closed loop"), the exact inverse of A:
+///   m_x = T_c,z / B_y,  m_z = −T_c,x / B_y,  τ_w = T_c,y + (B_x T_c,x + B_z T_c,z) / B_y.
+/// A is singular at B_y = 0 (the rods cannot make torque about B). When |B_y| < singular_fraction·|B|,
+/// B_y is replaced by ±singular_fraction·|B| (sign of B_y, + for 0) and near_singular is set; the
+/// torque then differs from T_c. |B| = 0 returns all zeros with near_singular.
+/// Precondition: singular_fraction > 0 (with 0, B_y = 0 would divide by zero); validate it on input.
+AllocationResult AllocateEq24(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
+                              double singular_fraction = 1e-3);
+
+/// Damped least squares: minimise |A u − T_c|² + λ (m_x² + m_z²), λ = regularization · |B|², by the
+/// 3×3 normal equations (LDLT). Equals Eq. 24 up to O(regularization · |B|² / B_y²) relative when
+/// B_y is not small; near B_y = 0 it degrades smoothly (bounded dipole) instead of blowing up.
+/// near_singular when |B_y| < 1e-3 |B|. |B| = 0: m = 0 and τ_w = T_c,y (the wheel still works).
+/// Precondition: regularization > 0 (≥ 0 works except exactly at B_y = 0, where A is rank 1).
+AllocationResult AllocateLeastSquares(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
+                                      double regularization = 1e-6);
+
+}  // namespace magsim

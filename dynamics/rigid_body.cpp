@@ -1,0 +1,86 @@
+#include "rigid_body.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>  // determinant()
+#include <boost/numeric/odeint.hpp>
+
+#include "fieldmodels/input_error.hpp"
+#include "quaternion.hpp"
+
+namespace magsim {
+namespace {
+
+// Asymmetry allowed in a user inertia: a matrix typed with ~15 significant digits is symmetric to
+// ~1e-15 relative; 1e-12 accepts that and rejects any real transcription error.
+constexpr double kInertiaSymmetryTolerance = 1e-12;
+
+// std::array with odeint's default array algebra: the stepper's temporaries live on the stack.
+using Stepper = boost::numeric::odeint::runge_kutta4<RigidBodyStateVector>;
+
+}  // namespace
+
+RigidBodyStateVector PackState(const RigidBodyState& s) {
+  const QuaternionWxyz q = ToScalarFirst(s.q_IB);
+  return {q[0], q[1], q[2], q[3], s.w_BI_B_rad_s.x(), s.w_BI_B_rad_s.y(), s.w_BI_B_rad_s.z(), s.wheel_momentum_Nms};
+}
+
+RigidBodyState UnpackState(const RigidBodyStateVector& x) {
+  RigidBodyState s;
+  s.q_IB = FromScalarFirst({x[0], x[1], x[2], x[3]});
+  s.w_BI_B_rad_s = Eigen::Vector3d(x[4], x[5], x[6]);
+  s.wheel_momentum_Nms = x[7];
+  return s;
+}
+
+RigidBodyPlant::RigidBodyPlant(const Eigen::Matrix3d& inertia_kgm2) : inertia_kgm2_(inertia_kgm2) {
+  if (!inertia_kgm2.allFinite()) throw InputError("inertia_kgm2: all elements must be finite");
+  const double asymmetry = (inertia_kgm2 - inertia_kgm2.transpose()).cwiseAbs().maxCoeff();
+  if (asymmetry > kInertiaSymmetryTolerance * inertia_kgm2.cwiseAbs().maxCoeff()) {
+    throw InputError("inertia_kgm2: must be symmetric (max |I − Iᵀ| = " + std::to_string(asymmetry) + " kg·m²)");
+  }
+  // LLT succeeds exactly for symmetric positive-definite matrices.
+  const Eigen::LLT<Eigen::Matrix3d> llt(inertia_kgm2);
+  if (llt.info() != Eigen::Success || !(inertia_kgm2.determinant() > 0.0)) {
+    throw InputError("inertia_kgm2: must be positive definite");
+  }
+  inverse_inertia_1_kgm2_ = llt.solve(Eigen::Matrix3d::Identity());
+}
+
+RigidBodyStateVector RigidBodyPlant::Derivative(const RigidBodyStateVector& x, const Eigen::Vector3d& T_ext_B_Nm,
+                                                double tau_wheel_Nm) const {
+  const Eigen::Vector3d w_BI_B(x[4], x[5], x[6]);
+  const double h_w = x[7];
+  const Eigen::Vector3d H_B = inertia_kgm2_ * w_BI_B + Eigen::Vector3d(0.0, h_w, 0.0);
+  const Eigen::Vector3d w_dot =
+      inverse_inertia_1_kgm2_ * (T_ext_B_Nm + Eigen::Vector3d(0.0, tau_wheel_Nm, 0.0) - w_BI_B.cross(H_B));
+  const QuaternionWxyz q_dot = QuaternionDerivative_IB({x[0], x[1], x[2], x[3]}, w_BI_B);
+  return {q_dot[0], q_dot[1], q_dot[2], q_dot[3], w_dot.x(), w_dot.y(), w_dot.z(), -tau_wheel_Nm};
+}
+
+RigidBodyState RigidBodyPlant::Step(const RigidBodyState& state, const Eigen::Vector3d& T_ext_B_Nm,
+                                    double tau_wheel_Nm, double dt_s) const {
+  if (!(dt_s > 0.0)) throw InputError("RigidBodyPlant::Step: dt_s = " + std::to_string(dt_s) + ": must be > 0");
+  RigidBodyStateVector x = PackState(state);
+  const auto system = [&](const RigidBodyStateVector& xx, RigidBodyStateVector& dxdt, double /*t*/) {
+    dxdt = Derivative(xx, T_ext_B_Nm, tau_wheel_Nm);
+  };
+  Stepper stepper;
+  stepper.do_step(system, x, 0.0, dt_s);  // autonomous system: the start time is irrelevant
+  RigidBodyState next = UnpackState(x);
+  next.q_IB.normalize();  // RK4 does not preserve |q| = 1; the drift per step is O(dt⁵) but accumulates
+  return next;
+}
+
+double RigidBodyPlant::KineticEnergy_J(const RigidBodyState& s) const {
+  return 0.5 * s.w_BI_B_rad_s.dot(inertia_kgm2_ * s.w_BI_B_rad_s);
+}
+
+Eigen::Vector3d RigidBodyPlant::AngularMomentum_I_Nms(const RigidBodyState& s) const {
+  const Eigen::Vector3d H_B = inertia_kgm2_ * s.w_BI_B_rad_s + Eigen::Vector3d(0.0, s.wheel_momentum_Nms, 0.0);
+  return s.q_IB * H_B;
+}
+
+}  // namespace magsim

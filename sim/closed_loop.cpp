@@ -1,0 +1,271 @@
+#include "closed_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "control/allocation.hpp"
+#include "control/pd_controller.hpp"
+#include "dynamics/actuators.hpp"
+#include "dynamics/attitude.hpp"
+#include "dynamics/gravity_gradient.hpp"
+#include "dynamics/orbit.hpp"
+#include "dynamics/rigid_body.hpp"
+#include "fieldmodels/constants.hpp"
+#include "fieldmodels/frames.hpp"
+#include "sim/field_source.hpp"
+
+namespace magsim {
+namespace {
+
+// Wraps a difference of two angles in (−π, π] back into (−π, π] (cheaper than std::remainder,
+// which showed up at 9 % of a run's profile).
+double WrapPi(double a) {
+  if (a > kPi) return a - 2.0 * kPi;
+  if (a <= -kPi) return a + 2.0 * kPi;
+  return a;
+}
+
+Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+// Per-loop state and bookkeeping.
+struct Loop {
+  const LoopConfig* config{nullptr};
+  int model_index{-1};  // into the shared model list; -1 for the ideal loop
+  RigidBodyState body;
+  PdState pd;
+  // Held (zero-order hold) outputs of the last control sample.
+  Eigen::Vector3d T_c_B{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d m_cmd_B{Eigen::Vector3d::Zero()};
+  double tau_w_cmd{0.0};
+  bool near_singular{false};
+  Eigen::Vector3d B_model_B{Eigen::Vector3d::Constant(std::nan(""))};
+  LoopMetrics metrics;
+  bool alive{true};
+  double last_unsettled_time_s{0.0};
+  bool ever_unsettled{false};
+};
+
+struct CommandSchedule {
+  const std::vector<AttitudeCommand>& commands;
+  // Active command at step time t (the last entry whose time ≤ t; before the first, the first).
+  Eigen::Vector3d At(double t, std::size_t& cursor) const {
+    while (cursor + 1 < commands.size() && commands[cursor + 1].time_s <= t) ++cursor;
+    return ToVector(commands[cursor].angles_rad);
+  }
+};
+
+}  // namespace
+
+double PenaltyPercent(double e_model, double e_reference) {
+  return e_reference != 0.0 ? 100.0 * (e_model - e_reference) / e_reference : std::nan("");
+}
+
+RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double dt = c.step_s;
+  const long long steps = c.StepCount();
+  const int control_ratio = c.StepsPerControlSample();
+  const int log_ratio = sink ? c.StepsPerLogSample() : 0;
+
+  const CircularOrbit orbit({c.orbit.altitude_m, c.orbit.inclination_rad, c.orbit.raan_rad,
+                             c.orbit.arg_latitude_rad, c.orbit.j2_raan_drift});
+  const Eigen::Matrix3d inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      c.spacecraft.inertia_kgm2.data());
+  const RigidBodyPlant plant(inertia);
+  std::array<PdGains, 3> gains;
+  for (int i = 0; i < 3; ++i) {
+    gains[i] = {c.controller.gains[i].P, c.controller.gains[i].D_s, c.controller.gains[i].N_rad_s};
+  }
+  const DiscretePdController controller(gains, dt * control_ratio);
+  const ActuatorLimits limits{c.actuators.max_rod_dipole_Am2, c.actuators.max_wheel_torque_Nm,
+                              c.actuators.max_wheel_momentum_Nms};
+  CheckActuatorLimits(limits);
+  const bool derivative_on_measurement = c.controller.derivative_on == "measurement";
+  const Eigen::Vector3d residual_dipole_B = ToVector(c.disturbances.residual_dipole_Am2);
+  const bool has_residual = residual_dipole_B.squaredNorm() > 0.0;
+
+  // The truth and every distinct on-board model, each built once; a loop whose model is the truth
+  // reuses the truth sample of the step.
+  const FieldSource truth(c.truth, c);
+  std::vector<std::unique_ptr<FieldSource>> models;
+  std::vector<Loop> loops(c.loops.size());
+  for (std::size_t i = 0; i < c.loops.size(); ++i) {
+    Loop& L = loops[i];
+    L.config = &c.loops[i];
+    L.metrics.name = c.loops[i].name;
+    if (c.loops[i].ideal) {
+      L.metrics.model_label = "ideal (T_c applied directly)";
+      continue;
+    }
+    const FieldSpec& spec = c.loops[i].model;
+    if (spec == c.truth) {
+      L.model_index = -2;  // the truth itself
+    } else {
+      for (std::size_t j = 0; j < models.size(); ++j) {
+        if (models[j]->spec() == spec) L.model_index = static_cast<int>(j);
+      }
+      if (L.model_index < 0) {
+        models.push_back(std::make_unique<FieldSource>(spec, c));
+        L.model_index = static_cast<int>(models.size()) - 1;
+      }
+    }
+    const FieldSource& source = L.model_index == -2 ? truth : *models[L.model_index];
+    L.metrics.model_label = source.Label();
+    L.metrics.model_file = source.file();
+  }
+
+  // Initial state: attitude relative to O and rate relative to O (docs/CONVENTIONS.md).
+  {
+    const CircularOrbit::State s0 = orbit.At(0.0);
+    const Eigen::Matrix3d R_OI0 = R_OI(s0.r_I_m, s0.v_I_m_s);
+    const auto& a = c.spacecraft.initial_attitude_rad;
+    const Eigen::Matrix3d R_BO0 = R_BO_Nonlinear({a[0], a[1], a[2]});
+    const Eigen::Matrix3d R_IB0 = (R_BO0 * R_OI0).transpose();
+    const Eigen::Vector3d w_BI_B0 =
+        ToVector(c.spacecraft.initial_rate_rad_s) + R_BO0 * w_OI_O(orbit.mean_motion_rad_s());
+    for (Loop& L : loops) {
+      // Derivative on the measurement: the filter starts at its steady value −attitude, so t = 0 gives
+      // no kick. On the error it starts at 0, as a transfer-function block does.
+      if (derivative_on_measurement) L.pd.filter_rad = -Eigen::Vector3d(a[0], a[1], a[2]);
+      L.body.q_IB = Eigen::Quaterniond(R_IB0).normalized();
+      L.body.w_BI_B_rad_s = w_BI_B0;
+      L.body.wheel_momentum_Nms = c.spacecraft.initial_wheel_momentum_Nms;
+    }
+  }
+
+  const CommandSchedule schedule{c.commands};
+  std::size_t command_cursor = 0;
+  std::vector<Eigen::Vector3d> model_field_I(models.size());
+  OrbitSample sample;
+  const double settle_band = c.metrics.settling_band_rad;
+
+  for (long long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * dt;  // integer tick → time, no accumulated sum
+    const bool last = k == steps;
+    const CircularOrbit::State s = orbit.At(t);
+    sample.r_I_m = s.r_I_m;
+    sample.R_OI = R_OI(s.r_I_m, s.v_I_m_s);
+    sample.R_IE = R_IE(GreenwichMeanSiderealAngle(c.epoch.PlusSeconds(t)));
+    sample.r_E_m = sample.R_IE.transpose() * s.r_I_m;
+    sample.arg_latitude_rad = s.arg_latitude_rad;
+    const Eigen::Vector3d B_true_I = truth.Field_I_T(sample);
+    const bool control_sample = k % control_ratio == 0;
+    if (control_sample) {
+      for (std::size_t j = 0; j < models.size(); ++j) model_field_I[j] = models[j]->Field_I_T(sample);
+    }
+    const Eigen::Vector3d command = schedule.At(t, command_cursor);
+
+    for (std::size_t li = 0; li < loops.size(); ++li) {
+      Loop& L = loops[li];
+      if (!L.alive) continue;
+      const Eigen::Matrix3d R_BI = L.body.q_IB.conjugate().toRotationMatrix();
+      const Eigen::Matrix3d R_BO = R_BI * sample.R_OI.transpose();
+      const EulerAngles321 angles = Euler321From_R_BO(R_BO);
+      const Eigen::Vector3d attitude(angles.roll_rad, angles.pitch_rad, angles.yaw_rad);
+      const Eigen::Vector3d error(WrapPi(command.x() - attitude.x()), WrapPi(command.y() - attitude.y()),
+                                  WrapPi(command.z() - attitude.z()));
+      const double error_max = error.cwiseAbs().maxCoeff();
+      if (error_max > settle_band) {
+        L.last_unsettled_time_s = t;
+        L.ever_unsettled = true;
+      }
+      const Eigen::Vector3d B_true_B = R_BI * B_true_I;
+
+      if (last) {
+        L.metrics.final_attitude_rad = {attitude.x(), attitude.y(), attitude.z()};
+        L.metrics.final_error_rad = {error.x(), error.y(), error.z()};
+        if (log_ratio > 0 && k % log_ratio == 0) {
+          sink(li, {t, L.metrics.final_attitude_rad, L.body.w_BI_B_rad_s, L.T_c_B, Eigen::Vector3d::Zero(),
+                    Eigen::Vector3d::Zero(), 0.0, L.body.wheel_momentum_Nms, L.B_model_B, B_true_B});
+        }
+        continue;
+      }
+
+      if (control_sample) {
+        // With the derivative on the measurement the filter runs on −attitude; shifting its state
+        // by the command makes DiscretePdController's (e − x) equal (−attitude − x_measured).
+        PdState shifted = L.pd;
+        if (derivative_on_measurement) shifted.filter_rad += command;
+        L.T_c_B = controller.Output(error, shifted);
+        PdState next = controller.Update(error, shifted);
+        if (derivative_on_measurement) next.filter_rad -= command;
+        L.pd = next;
+        if (L.model_index != -1) {
+          const Eigen::Vector3d B_model_I = L.model_index == -2 ? B_true_I : model_field_I[L.model_index];
+          L.B_model_B = R_BI * B_model_I;
+          const AllocationResult a =
+              c.allocation.method == "eq24"
+                  ? AllocateEq24(L.T_c_B, L.B_model_B, c.allocation.singular_fraction)
+                  : AllocateLeastSquares(L.T_c_B, L.B_model_B, c.allocation.regularization);
+          L.m_cmd_B = a.m_B_Am2;
+          L.tau_w_cmd = a.tau_wheel_Nm;
+          L.near_singular = a.near_singular;
+        }
+      }
+
+      Eigen::Vector3d T_ext_B, tau_B, m_B = Eigen::Vector3d::Zero();
+      double tau_w = 0.0;
+      if (L.model_index == -1) {
+        T_ext_B = L.T_c_B;
+        tau_B = L.T_c_B;
+      } else {
+        const ActuatorOutput out =
+            ApplyActuators(L.m_cmd_B, L.tau_w_cmd, L.body.wheel_momentum_Nms, B_true_B, limits);
+        T_ext_B = out.T_mag_B_Nm;
+        tau_B = out.tau_B_Nm;
+        m_B = out.m_B_Am2;
+        tau_w = out.tau_wheel_Nm;
+        L.metrics.rod_saturated_steps += out.rod_saturated;
+        L.metrics.wheel_saturated_steps += out.wheel_saturated;
+        L.metrics.near_singular_steps += L.near_singular;
+      }
+      if (log_ratio > 0 && k % log_ratio == 0) {
+        sink(li, {t, {attitude.x(), attitude.y(), attitude.z()}, L.body.w_BI_B_rad_s, L.T_c_B, tau_B, m_B, tau_w,
+                  L.body.wheel_momentum_Nms, L.B_model_B, B_true_B});
+      }
+      if (c.disturbances.gravity_gradient) T_ext_B += GravityGradientTorque_B_Nm(inertia, R_BI * sample.r_I_m);
+      if (has_residual) T_ext_B += residual_dipole_B.cross(B_true_B);
+
+      LoopMetrics& M = L.metrics;
+      M.effort_commanded_Nms += L.T_c_B.cwiseAbs() * dt;
+      M.effort_applied_Nms += tau_B.cwiseAbs() * dt;
+      M.dipole_effort_Am2s += (std::fabs(m_B.x()) + std::fabs(m_B.z())) * dt;
+      M.dipole_energy_A2m4s += m_B.squaredNorm() * dt;
+      M.wheel_effort_Nms += std::fabs(tau_w) * dt;
+      M.max_dipole_Am2 = std::max({M.max_dipole_Am2, std::fabs(m_B.x()), std::fabs(m_B.z())});
+
+      L.body = plant.Step(L.body, T_ext_B, tau_w, dt);
+      if (!L.body.w_BI_B_rad_s.allFinite() || !L.body.q_IB.coeffs().allFinite() ||
+          !std::isfinite(L.body.wheel_momentum_Nms)) {
+        L.alive = false;
+        M.status = "non_finite";
+        M.message = "state became non-finite at t = " + std::to_string(t + dt) + " s";
+      }
+    }
+  }
+
+  RunSummary summary;
+  summary.truth_label = truth.Label();
+  summary.truth_model_file = truth.file();
+  summary.steps = steps;
+  for (Loop& L : loops) {
+    LoopMetrics& M = L.metrics;
+    M.final_wheel_momentum_Nms = L.body.wheel_momentum_Nms;
+    M.settling_time_s = !L.ever_unsettled ? 0.0
+                        : L.last_unsettled_time_s >= static_cast<double>(steps) * dt ? std::nan("")
+                                                                                     : L.last_unsettled_time_s + dt;
+    double worst = 0.0;
+    for (double e : M.final_error_rad) worst = std::max(worst, std::fabs(e));
+    M.converged = L.alive && worst <= c.metrics.convergence_tolerance_rad;
+    if (!L.alive) {
+      M.settling_time_s = std::nan("");
+    }
+    summary.loops.push_back(M);
+  }
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace magsim

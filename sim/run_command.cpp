@@ -1,0 +1,111 @@
+#include "run_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "fieldmodels/constants.hpp"
+#include "fieldmodels/input_error.hpp"
+#include "sim/run_outputs.hpp"
+
+namespace magsim {
+namespace fs = std::filesystem;
+
+RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec || !fs::is_directory(directory)) {
+    throw InputError("--output " + directory + ": cannot create the output directory (" + ec.message() + ")");
+  }
+  std::vector<std::unique_ptr<LoopCsvWriter>> logs;
+  if (config.log_interval_s > 0) {
+    for (const auto& loop : config.loops) {
+      logs.push_back(std::make_unique<LoopCsvWriter>((fs::path(directory) / (loop.name + ".csv")).string()));
+    }
+  }
+  SampleSink sink;
+  if (!logs.empty()) sink = [&logs](std::size_t i, const LoopSample& s) { logs[i]->Write(s); };
+  RunSummary summary = RunClosedLoop(config, sink);
+
+  // Everything is complete: only now do the files appear under their names.
+  std::vector<std::string> written;
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    logs[i]->Commit();
+    written.push_back((fs::path(directory) / (config.loops[i].name + ".csv")).string());
+  }
+  AtomicOutputFile json((fs::path(directory) / "summary.json").string());
+  WriteSummaryJson(config, summary, json.stream());
+  AtomicOutputFile csv((fs::path(directory) / "summary.csv").string());
+  WriteSummaryCsv(summary, csv.stream());
+  json.Commit();
+  csv.Commit();
+  written.push_back(json.path());
+  written.push_back(csv.path());
+  if (outputs) *outputs = {directory, written};
+  return summary;
+}
+
+void PrintEffortTable(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
+  char line[256];
+  std::snprintf(line, sizeof line, "magsim run %s: %s, %.0f s at %g s steps, %lld steps in %.3f s\n",
+                c.name.c_str(), FormatUtcIso8601(c.epoch).c_str(), c.duration_s, c.step_s, s.steps, s.wall_time_s);
+  out << line;
+  std::snprintf(line, sizeof line, "orbit %.0f km, i = %.2f deg%s, RAAN %.1f deg, u0 %.1f deg; truth %s\n\n",
+                c.orbit.altitude_m / 1000.0, c.orbit.inclination_rad * kRadToDeg,
+                c.orbit.sun_synchronous ? " (sun-synchronous)" : "", c.orbit.raan_rad * kRadToDeg,
+                c.orbit.arg_latitude_rad * kRadToDeg, s.truth_label.c_str());
+  out << line;
+  std::snprintf(line, sizeof line, "%-10s %12s %12s %12s %13s %11s %9s %9s %10s\n", "loop", "roll [N·m·s]",
+                "pitch [N·m·s]", "yaw [N·m·s]", "dipole [A·m²s]", "final roll", "final yaw", "converged",
+                "sat/sing");
+  out << line;
+  for (const LoopMetrics& L : s.loops) {
+    char sat[32];
+    std::snprintf(sat, sizeof sat, "%lld/%lld", L.rod_saturated_steps, L.near_singular_steps);
+    std::snprintf(line, sizeof line, "%-10s %12.5g %12.5g %12.5g %13.5g %10.3f° %8.3f° %9s %10s\n", L.name.c_str(),
+                  L.effort_applied_Nms.x(), L.effort_applied_Nms.y(), L.effort_applied_Nms.z(), L.dipole_effort_Am2s,
+                  L.final_attitude_rad[0] * kRadToDeg, L.final_attitude_rad[2] * kRadToDeg,
+                  L.status != "ok" ? L.status.c_str() : L.converged ? "yes" : "NO", sat);
+    out << line;
+  }
+  const Penalties p = ComputePenalties(s);
+  if (p.available) {
+    std::snprintf(line, sizeof line,
+                  "\npenalty of the dipole model vs igrf (applied effort): roll %+.1f %%, yaw %+.1f %%, "
+                  "roll+yaw %+.1f %%; dipole effort %+.1f %%, dipole energy %+.1f %%\n",
+                  p.roll, p.yaw, p.roll_yaw, p.dipole_effort, p.dipole_energy);
+    out << line;
+  }
+}
+
+void AddRunSubcommand(CLI::App& app) {
+  struct Options {
+    std::string config;
+    std::vector<std::string> sets;
+    std::string output;
+    bool quiet{false};
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("run", "Run the closed-loop maneuver of a YAML scenario (ideal / dipole / igrf loops)");
+  cmd->add_option("config", o->config, "Scenario YAML file, e.g. configs/paper_maneuver.yaml")->required();
+  cmd->add_option("--set", o->sets, "Override a key: --set orbit.altitude_km=600 (repeatable)");
+  cmd->add_option("--output", o->output, "Output directory (default results/runs/<config-name>/)");
+  cmd->add_flag("--quiet", o->quiet, "Do not print the effort table");
+  cmd->footer(
+      "Writes <loop>.csv logs (at output.log_interval_s), summary.json and summary.csv. Each file\n"
+      "appears only when complete. The penalty is 100 (E_dipole - E_igrf) / E_igrf.");
+  cmd->callback([o] {
+    const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
+    const std::string dir = o->output.empty() ? "results/runs/" + config.name : o->output;
+    RunOutputs outputs;
+    const RunSummary summary = RunAndWrite(config, dir, &outputs);
+    if (!o->quiet) {
+      PrintEffortTable(config, summary, std::cout);
+      std::cout << "\nwrote " << outputs.files.size() << " files to " << dir << "/\n";
+    }
+  });
+}
+
+}  // namespace magsim

@@ -1,0 +1,29 @@
+#pragma once
+/// `magsim run CONFIG.yaml [--set KEY=VALUE]... [--output DIR]`: runs the closed loop, writes
+/// <loop>.csv logs, summary.json and summary.csv into DIR (default results/runs/<config-name>/),
+/// each file atomically, and prints the effort table with the dipole-vs-igrf penalties.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/closed_loop.hpp"
+#include "sim/scenario_config.hpp"
+
+namespace magsim {
+
+struct RunOutputs {
+  std::string directory;
+  std::vector<std::string> files;  ///< written, in order
+};
+
+/// Runs `config` and writes its outputs into `directory` (created if needed). Throws InputError.
+RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs = nullptr);
+
+/// The terminal effort table (per loop efforts, saturations, convergence, then penalties).
+void PrintEffortTable(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);
+
+void AddRunSubcommand(CLI::App& app);
+
+}  // namespace magsim

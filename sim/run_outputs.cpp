@@ -1,0 +1,233 @@
+#include "run_outputs.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "fieldmodels/constants.hpp"
+#include "sim/json_writer.hpp"
+
+namespace magsim {
+namespace {
+
+// Ten significant digits: ample for plots and far cheaper to format than shortest round-trip text.
+void AppendNumber(std::string& out, double v) {
+  char buf[32];
+  if (!std::isfinite(v)) {
+    out += "nan";
+    return;
+  }
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, ptr);
+}
+
+const LoopMetrics* FindLoop(const RunSummary& s, const std::string& name) {
+  for (const auto& L : s.loops) {
+    if (L.name == name) return &L;
+  }
+  return nullptr;
+}
+
+std::vector<double> Degrees(const std::array<double, 3>& rad) {
+  return {rad[0] * kRadToDeg, rad[1] * kRadToDeg, rad[2] * kRadToDeg};
+}
+std::vector<double> Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+std::string LoopCsvHeader() {
+  return "time_s,roll_deg,pitch_deg,yaw_deg,w_x_deg_s,w_y_deg_s,w_z_deg_s,"
+         "Tc_x_Nm,Tc_y_Nm,Tc_z_Nm,T_x_Nm,T_y_Nm,T_z_Nm,m_x_Am2,m_z_Am2,tau_wheel_Nm,h_wheel_Nms,"
+         "Bmodel_x_nT,Bmodel_y_nT,Bmodel_z_nT,Btrue_x_nT,Btrue_y_nT,Btrue_z_nT\n";
+}
+
+LoopCsvWriter::LoopCsvWriter(const std::string& path) : file_(path) {
+  buffer_ = LoopCsvHeader();
+  buffer_.reserve(1 << 17);
+}
+
+void LoopCsvWriter::Write(const LoopSample& s) {
+  const double values[] = {s.time_s,
+                           s.attitude_rad[0] * kRadToDeg,
+                           s.attitude_rad[1] * kRadToDeg,
+                           s.attitude_rad[2] * kRadToDeg,
+                           s.w_BI_B_rad_s.x() * kRadToDeg,
+                           s.w_BI_B_rad_s.y() * kRadToDeg,
+                           s.w_BI_B_rad_s.z() * kRadToDeg,
+                           s.T_commanded_B_Nm.x(),
+                           s.T_commanded_B_Nm.y(),
+                           s.T_commanded_B_Nm.z(),
+                           s.T_applied_B_Nm.x(),
+                           s.T_applied_B_Nm.y(),
+                           s.T_applied_B_Nm.z(),
+                           s.m_B_Am2.x(),
+                           s.m_B_Am2.z(),
+                           s.tau_wheel_Nm,
+                           s.wheel_momentum_Nms,
+                           s.B_model_B_T.x() * kNanoteslaPerTesla,
+                           s.B_model_B_T.y() * kNanoteslaPerTesla,
+                           s.B_model_B_T.z() * kNanoteslaPerTesla,
+                           s.B_true_B_T.x() * kNanoteslaPerTesla,
+                           s.B_true_B_T.y() * kNanoteslaPerTesla,
+                           s.B_true_B_T.z() * kNanoteslaPerTesla};
+  bool first = true;
+  for (double v : values) {
+    if (!first) buffer_ += ',';
+    first = false;
+    AppendNumber(buffer_, v);
+  }
+  buffer_ += '\n';
+  if (buffer_.size() > (1 << 16)) Flush();
+}
+
+void LoopCsvWriter::Flush() {
+  file_.stream().write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  buffer_.clear();
+}
+
+void LoopCsvWriter::Commit() {
+  Flush();
+  file_.Commit();
+}
+
+Penalties ComputePenalties(const RunSummary& s) {
+  Penalties p;
+  const LoopMetrics* d = FindLoop(s, "dipole");
+  const LoopMetrics* r = FindLoop(s, "igrf");
+  if (!d || !r) return p;
+  p.available = true;
+  p.roll = PenaltyPercent(d->effort_applied_Nms.x(), r->effort_applied_Nms.x());
+  p.yaw = PenaltyPercent(d->effort_applied_Nms.z(), r->effort_applied_Nms.z());
+  p.roll_yaw = PenaltyPercent(d->effort_applied_Nms.x() + d->effort_applied_Nms.z(),
+                              r->effort_applied_Nms.x() + r->effort_applied_Nms.z());
+  p.dipole_effort = PenaltyPercent(d->dipole_effort_Am2s, r->dipole_effort_Am2s);
+  p.dipole_energy = PenaltyPercent(d->dipole_energy_A2m4s, r->dipole_energy_A2m4s);
+  return p;
+}
+
+void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
+  JsonWriter j(out);
+  j.BeginObject();
+  j.String("magsim_version", "0.1.0");
+  j.String("config_file", c.source_file);
+  j.Integer("steps", s.steps);
+  j.Number("wall_time_s", s.wall_time_s);
+  j.BeginArray("loops");
+  for (const LoopMetrics& L : s.loops) {
+    j.BeginObject();
+    j.String("name", L.name);
+    j.String("model", L.model_label);
+    j.String("model_file", L.model_file);
+    j.String("status", L.status);
+    j.String("message", L.message);
+    j.Numbers("final_attitude_deg", Degrees(L.final_attitude_rad));
+    j.Numbers("final_error_deg", Degrees(L.final_error_rad));
+    j.Bool("converged", L.converged);
+    j.Number("settling_time_s", L.settling_time_s);
+    j.Numbers("effort_commanded_Nms", Vec(L.effort_commanded_Nms));
+    j.Numbers("effort_applied_Nms", Vec(L.effort_applied_Nms));
+    j.Number("dipole_effort_Am2s", L.dipole_effort_Am2s);
+    j.Number("dipole_energy_A2m4s", L.dipole_energy_A2m4s);
+    j.Number("wheel_effort_Nms", L.wheel_effort_Nms);
+    j.Number("max_dipole_Am2", L.max_dipole_Am2);
+    j.Number("final_wheel_momentum_Nms", L.final_wheel_momentum_Nms);
+    j.Integer("rod_saturated_steps", L.rod_saturated_steps);
+    j.Integer("wheel_saturated_steps", L.wheel_saturated_steps);
+    j.Integer("near_singular_steps", L.near_singular_steps);
+    j.EndObject();
+  }
+  j.EndArray();
+  const Penalties p = ComputePenalties(s);
+  j.BeginObject("penalty_percent");
+  j.String("definition", "100 (E_dipole - E_igrf) / E_igrf of the applied effort integrals");
+  j.Number("roll", p.roll);
+  j.Number("yaw", p.yaw);
+  j.Number("roll_yaw", p.roll_yaw);
+  j.Number("dipole_effort", p.dipole_effort);
+  j.Number("dipole_energy", p.dipole_energy);
+  j.EndObject();
+  j.BeginObject("scenario");
+  j.String("epoch_utc", FormatUtcIso8601(c.epoch));
+  j.Number("epoch_decimal_year", DecimalYear(c.epoch));
+  j.Number("duration_s", c.duration_s);
+  j.Number("step_s", c.step_s);
+  j.Number("control_period_s", c.step_s * c.StepsPerControlSample());
+  j.Number("log_interval_s", c.log_interval_s);
+  j.BeginObject("orbit");
+  j.Number("altitude_km", c.orbit.altitude_m / 1000.0);
+  j.Bool("sun_synchronous", c.orbit.sun_synchronous);
+  j.Number("inclination_deg", c.orbit.inclination_rad * kRadToDeg);
+  j.Number("raan_deg", c.orbit.raan_rad * kRadToDeg);
+  j.Number("arg_latitude_deg", c.orbit.arg_latitude_rad * kRadToDeg);
+  j.Bool("j2_raan_drift", c.orbit.j2_raan_drift);
+  j.EndObject();
+  j.BeginObject("spacecraft");
+  j.Numbers("inertia_kgm2", std::vector<double>(c.spacecraft.inertia_kgm2.begin(), c.spacecraft.inertia_kgm2.end()));
+  j.Numbers("initial_attitude_deg", Degrees(c.spacecraft.initial_attitude_rad));
+  j.Numbers("initial_rate_deg_s", Degrees(c.spacecraft.initial_rate_rad_s));
+  j.Number("initial_wheel_momentum_Nms", c.spacecraft.initial_wheel_momentum_Nms);
+  j.EndObject();
+  j.BeginObject("controller");
+  static constexpr const char* kAxes[3] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    j.BeginObject(kAxes[i]);
+    j.Number("P", c.controller.gains[i].P);
+    j.Number("D_s", c.controller.gains[i].D_s);
+    j.Number("N_rad_s", c.controller.gains[i].N_rad_s);
+    j.EndObject();
+  }
+  j.String("derivative_on", c.controller.derivative_on);
+  j.EndObject();
+  j.BeginArray("commands");
+  for (const auto& cmd : c.commands) {
+    j.BeginObject();
+    j.Number("time_s", cmd.time_s);
+    j.Numbers("attitude_deg", Degrees(cmd.angles_rad));
+    j.EndObject();
+  }
+  j.EndArray();
+  j.BeginObject("actuators");
+  j.Number("rods_max_dipole_Am2", c.actuators.max_rod_dipole_Am2);
+  j.Number("wheel_max_torque_Nm", c.actuators.max_wheel_torque_Nm);
+  j.Number("wheel_max_momentum_Nms", c.actuators.max_wheel_momentum_Nms);
+  j.String("note", "null means unlimited");
+  j.EndObject();
+  j.BeginObject("allocation");
+  j.String("method", c.allocation.method);
+  j.Number("singular_fraction", c.allocation.singular_fraction);
+  j.Number("regularization", c.allocation.regularization);
+  j.EndObject();
+  j.BeginObject("disturbances");
+  j.Bool("gravity_gradient", c.disturbances.gravity_gradient);
+  j.Numbers("residual_dipole_Am2",
+            std::vector<double>(c.disturbances.residual_dipole_Am2.begin(), c.disturbances.residual_dipole_Am2.end()));
+  j.EndObject();
+  j.String("truth_model", s.truth_label);
+  j.String("truth_model_file", s.truth_model_file);
+  j.Bool("allow_outside_validity", c.allow_outside_validity);
+  j.BeginObject("metrics");
+  j.Number("settling_band_deg", c.metrics.settling_band_rad * kRadToDeg);
+  j.Number("convergence_tolerance_deg", c.metrics.convergence_tolerance_rad * kRadToDeg);
+  j.EndObject();
+  j.EndObject();
+  j.EndObject();
+  j.End();
+}
+
+void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
+  out << "loop,status,converged,final_roll_deg,final_pitch_deg,final_yaw_deg,settling_time_s,"
+         "effort_cmd_x_Nms,effort_cmd_y_Nms,effort_cmd_z_Nms,effort_x_Nms,effort_y_Nms,effort_z_Nms,"
+         "dipole_effort_Am2s,dipole_energy_A2m4s,wheel_effort_Nms,max_dipole_Am2,rod_saturated_steps,"
+         "wheel_saturated_steps,near_singular_steps\n";
+  for (const LoopMetrics& L : s.loops) {
+    out << L.name << ',' << L.status << ',' << (L.converged ? "true" : "false");
+    for (double v : Degrees(L.final_attitude_rad)) out << ',' << FormatDouble(v);
+    out << ',' << (std::isfinite(L.settling_time_s) ? FormatDouble(L.settling_time_s) : "");
+    for (double v : Vec(L.effort_commanded_Nms)) out << ',' << FormatDouble(v);
+    for (double v : Vec(L.effort_applied_Nms)) out << ',' << FormatDouble(v);
+    out << ',' << FormatDouble(L.dipole_effort_Am2s) << ',' << FormatDouble(L.dipole_energy_A2m4s) << ','
+        << FormatDouble(L.wheel_effort_Nms) << ',' << FormatDouble(L.max_dipole_Am2) << ',' << L.rod_saturated_steps
+        << ',' << L.wheel_saturated_steps << ',' << L.near_singular_steps << '\n';
+  }
+}
+
+}  // namespace magsim

@@ -1,0 +1,42 @@
+#pragma once
+/// Writers for the files of one run: per-loop CSV logs (streamed, headers with units), summary.json
+/// (metrics, penalties and the resolved scenario) and summary.csv (one line per loop).
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "sim/atomic_file.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/scenario_config.hpp"
+
+namespace magsim {
+
+/// Header of a loop CSV: column names with units.
+std::string LoopCsvHeader();
+
+/// Streams LoopSample rows into an atomic file (formatting into a buffer, written in large blocks).
+class LoopCsvWriter {
+ public:
+  explicit LoopCsvWriter(const std::string& path);
+  void Write(const LoopSample& s);
+  void Commit();
+
+ private:
+  void Flush();
+  AtomicOutputFile file_;
+  std::string buffer_;
+};
+
+/// The penalties of the `dipole` loop against the `igrf` loop (NaN when either is missing).
+struct Penalties {
+  double roll{std::nan("")}, yaw{std::nan("")}, roll_yaw{std::nan("")};
+  double dipole_effort{std::nan("")}, dipole_energy{std::nan("")};
+  bool available{false};
+};
+Penalties ComputePenalties(const RunSummary& summary);
+
+void WriteSummaryJson(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);
+void WriteSummaryCsv(const RunSummary& summary, std::ostream& out);
+
+}  // namespace magsim

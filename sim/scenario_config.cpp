@@ -1,0 +1,241 @@
+#include "scenario_config.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "dynamics/orbit.hpp"
+#include "fieldmodels/constants.hpp"
+#include "fieldmodels/field_model.hpp"
+#include "fieldmodels/input_error.hpp"
+#include "sim/yaml_reader.hpp"
+
+namespace magsim {
+namespace {
+
+// n = x / step as an exact integer, or -1 when x is not a whole multiple of step.
+long long Multiple(double x, double step) {
+  const double n = std::round(x / step);
+  return std::fabs(n * step - x) <= 1e-9 * std::max(1.0, std::fabs(x)) ? static_cast<long long>(n) : -1;
+}
+
+std::array<double, 3> Radians(const std::array<double, 3>& deg) {
+  return {deg[0] * kDegToRad, deg[1] * kDegToRad, deg[2] * kDegToRad};
+}
+
+FieldSpec ReadFieldSpec(YamlReader r, bool allow_simplified) {
+  FieldSpec f;
+  f.model = r.String("model", f.model);
+  std::vector<std::string> kinds = {"reference", "centered_dipole", "dipole", "quadrupole",
+                                    "octupole",  "sedecimupole",    "degree"};
+  if (allow_simplified) kinds.push_back("simplified_dipole");
+  f.kind = r.Choice("kind", f.kind, kinds);
+  f.degree = r.Integer("degree", 0);
+  if (f.kind == "degree") r.Require(f.degree >= 1 && f.degree <= kMaxDegree, "degree", "must be between 1 and 16");
+  if (f.kind != "degree" && r.Has("degree")) r.Fail("degree", "only allowed with kind: degree");
+  r.RejectUnknownKeys();
+  return f;
+}
+
+AxisGains ReadGains(YamlReader r) {
+  AxisGains g;
+  g.P = r.RequiredNumber("P");
+  g.D_s = r.RequiredNumber("D_s");
+  g.N_rad_s = r.Number("N_rad_s", 1.0);
+  r.Require(std::isfinite(g.P) && g.P >= 0.0, "P", "must be finite and ≥ 0");
+  r.Require(std::isfinite(g.D_s) && g.D_s >= 0.0, "D_s", "must be finite and ≥ 0");
+  r.Require(std::isfinite(g.N_rad_s) && g.N_rad_s > 0.0, "N_rad_s", "must be finite and > 0");
+  r.RejectUnknownKeys();
+  return g;
+}
+
+void ReadOrbit(YamlReader r, OrbitConfig& o) {
+  const double altitude_km = r.RequiredNumber("altitude_km");
+  r.Require(std::isfinite(altitude_km) && altitude_km > 100.0 && altitude_km < 40000.0, "altitude_km",
+            "must be between 100 and 40000 km");
+  o.altitude_m = altitude_km * 1000.0;
+  o.sun_synchronous = r.Bool("sun_synchronous", false);
+  if (o.sun_synchronous) {
+    if (r.Has("inclination_deg")) {
+      r.Fail("inclination_deg", "conflicts with sun_synchronous: true (set sun_synchronous: false to choose it)");
+    }
+    o.inclination_rad = SunSynchronousInclination_rad(o.altitude_m);
+  } else {
+    const double inc = r.RequiredNumber("inclination_deg");
+    r.Require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be within [0, 180]");
+    o.inclination_rad = inc * kDegToRad;
+  }
+  const double raan = r.Number("raan_deg", 0.0), u = r.Number("arg_latitude_deg", 0.0);
+  r.Require(std::isfinite(raan), "raan_deg", "must be finite");
+  r.Require(std::isfinite(u), "arg_latitude_deg", "must be finite");
+  o.raan_rad = raan * kDegToRad;
+  o.arg_latitude_rad = u * kDegToRad;
+  o.j2_raan_drift = r.Bool("j2_raan_drift", false);
+  r.RejectUnknownKeys();
+}
+
+void ReadSpacecraft(YamlReader r, SpacecraftConfig& s) {
+  s.inertia_kgm2 = r.Matrix3("inertia_kgm2", s.inertia_kgm2);
+  for (int i = 0; i < 3; ++i) {
+    r.Require(s.inertia_kgm2[4 * i] > 0.0, "inertia_kgm2", "diagonal entries must be > 0");
+    for (int j = 0; j < 3; ++j) {
+      const double a = s.inertia_kgm2[3 * i + j], b = s.inertia_kgm2[3 * j + i];
+      r.Require(std::fabs(a - b) <= 1e-12 * std::fabs(s.inertia_kgm2[0]), "inertia_kgm2", "must be symmetric");
+    }
+  }
+  s.initial_attitude_rad = Radians(r.Vector3("initial_attitude_deg", {0, 0, 0}));
+  s.initial_rate_rad_s = Radians(r.Vector3("initial_rate_deg_s", {0, 0, 0}));
+  s.initial_wheel_momentum_Nms = r.Number("initial_wheel_momentum_Nms", 0.0);
+  r.RejectUnknownKeys();
+}
+
+void ReadActuators(YamlReader r, ActuatorConfig& a) {
+  YamlReader rods = r.Section("rods");
+  a.max_rod_dipole_Am2 = rods.Number("max_dipole_Am2", kUnlimited);
+  rods.Require(a.max_rod_dipole_Am2 > 0.0, "max_dipole_Am2", "must be > 0 (.inf for no limit)");
+  rods.RejectUnknownKeys();
+  YamlReader wheel = r.Section("wheel");
+  a.max_wheel_torque_Nm = wheel.Number("max_torque_Nm", kUnlimited);
+  a.max_wheel_momentum_Nms = wheel.Number("max_momentum_Nms", kUnlimited);
+  wheel.Require(a.max_wheel_torque_Nm > 0.0, "max_torque_Nm", "must be > 0 (.inf for no limit)");
+  wheel.Require(a.max_wheel_momentum_Nms > 0.0, "max_momentum_Nms", "must be > 0 (.inf for no limit)");
+  wheel.RejectUnknownKeys();
+  r.RejectUnknownKeys();
+}
+
+}  // namespace
+
+long long ScenarioConfig::StepCount() const { return Multiple(duration_s, step_s); }
+int ScenarioConfig::StepsPerControlSample() const {
+  return static_cast<int>(Multiple(controller.control_period_s > 0 ? controller.control_period_s : step_s, step_s));
+}
+int ScenarioConfig::StepsPerLogSample() const {
+  return log_interval_s > 0 ? static_cast<int>(Multiple(log_interval_s, step_s)) : 0;
+}
+
+ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std::string>& set_flags) {
+  auto source = std::make_shared<YamlSource>();
+  YAML::Node root = LoadYamlWithOverrides(path, set_flags, *source);
+  YamlReader r(root, "", source);
+  ScenarioConfig c;
+  c.source_file = path;
+  c.name = std::filesystem::path(path).stem().string();
+
+  c.epoch_text = r.RequiredString("epoch");
+  try {
+    c.epoch = ParseUtcIso8601(c.epoch_text, "epoch");
+  } catch (const InputError&) {
+    r.Fail("epoch", "expected a UTC ISO-8601 time such as 2016-01-01T00:00:00Z");
+  }
+  c.duration_s = r.RequiredNumber("duration_s");
+  c.step_s = r.RequiredNumber("step_s");
+  r.Require(std::isfinite(c.step_s) && c.step_s > 0.0 && c.step_s <= 60.0, "step_s", "must be in (0, 60] s");
+  r.Require(std::isfinite(c.duration_s) && c.duration_s > 0.0 && c.duration_s <= 1e8, "duration_s",
+            "must be in (0, 1e8] s");
+  r.Require(c.StepCount() > 0, "duration_s", "must be a whole multiple of step_s");
+
+  ReadOrbit(r.Section("orbit"), c.orbit);
+  ReadSpacecraft(r.Section("spacecraft"), c.spacecraft);
+
+  {
+    YamlReader ctl = r.Section("controller");
+    c.controller.gains[0] = ReadGains(ctl.Section("roll"));
+    c.controller.gains[1] = ReadGains(ctl.Section("pitch"));
+    c.controller.gains[2] = ReadGains(ctl.Section("yaw"));
+    c.controller.control_period_s = ctl.Number("control_period_s", 0.0);
+    ctl.Require(c.controller.control_period_s >= 0.0 && c.StepsPerControlSample() > 0, "control_period_s",
+                "must be 0 (= step_s) or a positive whole multiple of step_s");
+    c.controller.derivative_on = ctl.Choice("derivative_on", "measurement", {"measurement", "error"});
+    ctl.RejectUnknownKeys();
+  }
+
+  {
+    auto list = r.List("commands");
+    if (list.empty()) r.Fail("commands", "needs at least one entry {time_s, roll_deg, pitch_deg, yaw_deg}");
+    double previous = -1.0;
+    for (auto& e : list) {
+      AttitudeCommand cmd;
+      cmd.time_s = e.Number("time_s", 0.0);
+      e.Require(cmd.time_s >= 0.0 && cmd.time_s > previous, "time_s", "must be ≥ 0 and increase from entry to entry");
+      previous = cmd.time_s;
+      cmd.angles_rad = {e.Number("roll_deg", 0.0) * kDegToRad, e.Number("pitch_deg", 0.0) * kDegToRad,
+                        e.Number("yaw_deg", 0.0) * kDegToRad};
+      for (double a : cmd.angles_rad) e.Require(std::fabs(a) < kPi / 2, "roll_deg", "angles must be within ±90°");
+      e.RejectUnknownKeys();
+      c.commands.push_back(cmd);
+    }
+  }
+
+  ReadActuators(r.Section("actuators"), c.actuators);
+
+  {
+    YamlReader a = r.Section("allocation");
+    c.allocation.method = a.Choice("method", "eq24", {"eq24", "least_squares"});
+    c.allocation.singular_fraction = a.Number("singular_fraction", 1e-3);
+    c.allocation.regularization = a.Number("regularization", 1e-6);
+    a.Require(c.allocation.singular_fraction > 0.0 && c.allocation.singular_fraction < 1.0, "singular_fraction",
+              "must be in (0, 1)");
+    a.Require(c.allocation.regularization > 0.0 && c.allocation.regularization < 1.0, "regularization",
+              "must be in (0, 1)");
+    a.RejectUnknownKeys();
+  }
+
+  {
+    YamlReader d = r.Section("disturbances");
+    c.disturbances.gravity_gradient = d.Bool("gravity_gradient", false);
+    c.disturbances.residual_dipole_Am2 = d.Vector3("residual_dipole_Am2", {0, 0, 0});
+    d.RejectUnknownKeys();
+  }
+
+  {
+    YamlReader f = r.Section("field");
+    c.truth = ReadFieldSpec(f.Section("truth"), false);
+    c.data_dir = f.String("data_dir", "");
+    c.allow_outside_validity = f.Bool("allow_outside_validity", false);
+    f.RejectUnknownKeys();
+  }
+
+  {
+    auto list = r.List("loops");
+    if (list.empty()) r.Fail("loops", "needs at least one loop {name, actuation, model}");
+    for (auto& e : list) {
+      LoopConfig loop;
+      loop.name = e.RequiredString("name");
+      bool ok = !loop.name.empty();
+      for (char ch : loop.name) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
+      e.Require(ok, "name", "must be a non-empty word of letters, digits, _ or - (it names the CSV file)");
+      for (const auto& other : c.loops) e.Require(other.name != loop.name, "name", "must be unique");
+      loop.ideal = e.Choice("actuation", "allocation", {"ideal", "allocation"}) == "ideal";
+      if (loop.ideal) {
+        if (e.Has("model")) e.Fail("model", "an ideal loop applies T_c directly and uses no field model");
+      } else {
+        if (!e.Has("model")) e.Fail("model", "an allocation loop needs its on-board field model {model, kind}");
+        loop.model = ReadFieldSpec(e.Section("model"), true);
+      }
+      e.RejectUnknownKeys();
+      c.loops.push_back(loop);
+    }
+  }
+
+  {
+    YamlReader o = r.Section("output");
+    c.log_interval_s = o.Number("log_interval_s", 1.0);
+    o.Require(c.log_interval_s == 0.0 || (c.log_interval_s > 0.0 && c.StepsPerLogSample() > 0), "log_interval_s",
+              "must be 0 (no logs) or a positive whole multiple of step_s");
+    o.RejectUnknownKeys();
+  }
+
+  {
+    YamlReader m = r.Section("metrics");
+    c.metrics.settling_band_rad = m.Number("settling_band_deg", 0.1) * kDegToRad;
+    c.metrics.convergence_tolerance_rad = m.Number("convergence_tolerance_deg", 1.0) * kDegToRad;
+    m.Require(c.metrics.settling_band_rad > 0.0, "settling_band_deg", "must be > 0");
+    m.Require(c.metrics.convergence_tolerance_rad > 0.0, "convergence_tolerance_deg", "must be > 0");
+    m.RejectUnknownKeys();
+  }
+  r.RejectUnknownKeys();
+  return c;
+}
+
+}  // namespace magsim

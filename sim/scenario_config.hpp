@@ -1,0 +1,118 @@
+#pragma once
+/// The `magsim run` configuration: one struct per YAML section, SI units inside, and the loader
+/// that validates every key (unknown keys rejected; errors name file:line:column, key and rule).
+/// The README documents each key with one complete annotated example (configs/paper_maneuver.yaml).
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "fieldmodels/time.hpp"
+
+namespace magsim {
+
+inline constexpr double kUnlimited = std::numeric_limits<double>::infinity();
+
+struct OrbitConfig {                   // section `orbit`
+  double altitude_m{500e3};            ///< circular orbit height above the equatorial radius [m]
+  bool sun_synchronous{false};         ///< inclination from J2 instead of inclination_deg
+  double inclination_rad{0.0};         ///< [rad]; the resolved value when sun_synchronous
+  double raan_rad{0.0};                ///< RAAN at the epoch [rad]
+  double arg_latitude_rad{0.0};        ///< argument of latitude at the epoch [rad]
+  bool j2_raan_drift{false};           ///< secular J2 drift of the RAAN
+};
+
+struct SpacecraftConfig {              // section `spacecraft`
+  std::array<double, 9> inertia_kgm2{30, 0, 0, 0, 40, 0, 0, 0, 20};  ///< row-major [kg·m²]
+  std::array<double, 3> initial_attitude_rad{0, 0, 0};  ///< roll, pitch, yaw of B relative to O [rad]
+  std::array<double, 3> initial_rate_rad_s{0, 0, 0};    ///< w_BO_B [rad/s]
+  double initial_wheel_momentum_Nms{0.0};               ///< [N·m·s]
+};
+
+struct AxisGains {
+  double P{0.0};        ///< [N·m/rad]
+  double D_s{0.0};      ///< [s]
+  double N_rad_s{1.0};  ///< [1/s]
+};
+
+struct ControllerConfig {              // section `controller`
+  std::array<AxisGains, 3> gains{};    ///< roll, pitch, yaw
+  double control_period_s{0.0};        ///< 0 = the integration step; must be a multiple of it
+  /// "measurement": the derivative path sees −(measured angle), so a command step gives no derivative
+  /// kick; "error": the paper's C(s) on the error as drawn (kick P·D·N·Δcommand at each step).
+  std::string derivative_on{"measurement"};
+};
+
+struct AttitudeCommand {               // one entry of `commands`
+  double time_s{0.0};
+  std::array<double, 3> angles_rad{0, 0, 0};  ///< roll, pitch, yaw of B relative to O [rad]
+};
+
+struct ActuatorConfig {                // section `actuators`
+  double max_rod_dipole_Am2{kUnlimited};      ///< actuators.rods.max_dipole_Am2 [A·m²]
+  double max_wheel_torque_Nm{kUnlimited};     ///< actuators.wheel.max_torque_Nm [N·m]
+  double max_wheel_momentum_Nms{kUnlimited};  ///< actuators.wheel.max_momentum_Nms [N·m·s]
+};
+
+struct AllocationConfig {              // section `allocation`
+  std::string method{"eq24"};          ///< eq24 | least_squares
+  double singular_fraction{1e-3};      ///< eq24: |B_y| below this fraction of |B| is near-singular [-]
+  double regularization{1e-6};         ///< least_squares: λ = regularization·|B|² [-]
+};
+
+struct DisturbanceConfig {             // section `disturbances`
+  bool gravity_gradient{false};
+  std::array<double, 3> residual_dipole_Am2{0, 0, 0};  ///< body-fixed residual dipole [A·m²]
+};
+
+/// A field model: a coefficient file (name or path) and a truncation (kind, degree), or the
+/// orbital-frame simplified dipole (paper Eq. 15).
+struct FieldSpec {
+  std::string model{"IGRF12"};
+  std::string kind{"reference"};       ///< reference | centered_dipole | dipole | … | degree | simplified_dipole
+  int degree{0};                       ///< for kind = degree
+  bool operator==(const FieldSpec&) const = default;
+};
+
+struct LoopConfig {                    // one entry of `loops`
+  std::string name;
+  bool ideal{false};                   ///< actuation: ideal (T_c applied directly) or allocation
+  FieldSpec model;                     ///< the on-board model used by the allocation
+};
+
+struct MetricsConfig {                 // section `metrics`
+  double settling_band_rad{0.1 * 3.14159265358979323846 / 180.0};   ///< |error| band for settling time [rad]
+  double convergence_tolerance_rad{1.0 * 3.14159265358979323846 / 180.0};  ///< final |error| for "converged" [rad]
+};
+
+struct ScenarioConfig {
+  std::string name;                    ///< configuration file stem
+  std::string source_file;
+  UtcTime epoch;
+  std::string epoch_text;
+  double duration_s{12000.0};
+  double step_s{0.5};
+  double log_interval_s{1.0};          ///< output.log_interval_s; 0 = no per-loop CSV
+  OrbitConfig orbit;
+  SpacecraftConfig spacecraft;
+  ControllerConfig controller;
+  std::vector<AttitudeCommand> commands;
+  ActuatorConfig actuators;
+  AllocationConfig allocation;
+  DisturbanceConfig disturbances;
+  FieldSpec truth;                     ///< field.truth: the "real" field of the simulation
+  std::string data_dir;                ///< field.data_dir
+  bool allow_outside_validity{false};  ///< field.allow_outside_validity
+  std::vector<LoopConfig> loops;
+  MetricsConfig metrics;
+
+  /// Integration steps in the run and per control sample (exact integers, checked on load).
+  long long StepCount() const;
+  int StepsPerControlSample() const;
+  int StepsPerLogSample() const;
+};
+
+/// Loads and validates `path` with `--set` overrides applied first. Throws InputError.
+ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std::string>& set_flags = {});
+
+}  // namespace magsim

@@ -1,0 +1,242 @@
+#include "yaml_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "fieldmodels/input_error.hpp"
+
+namespace magsim {
+namespace {
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(empty)";
+  if (node.IsScalar()) return node.Scalar();
+  std::ostringstream out;
+  out << YAML::Dump(node);
+  std::string s = out.str();
+  for (char& c : s) {
+    if (c == '\n') c = ' ';
+  }
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+std::vector<std::string> SplitDots(const std::string& key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+}  // namespace
+
+YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
+                                 YamlSource& source) {
+  source.file = path;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot open configuration file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw InputError(path + ": the configuration must be a YAML map of sections");
+  for (const std::string& flag : set_flags) {
+    const auto eq = flag.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--set " + flag + ": expected KEY=VALUE with a dotted key, e.g. orbit.altitude_km=600");
+    }
+    const std::string key = flag.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(flag.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw InputError("--set " + flag + ": the value is not valid YAML: " + e.msg);
+    }
+    const auto parts = SplitDots(key);
+    YAML::Node cur = root;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (parts[i].empty()) throw InputError("--set " + flag + ": empty key component");
+      YAML::Node next = cur[parts[i]];
+      if (!next.IsDefined() || next.IsNull()) {
+        cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      } else if (!next.IsMap()) {
+        throw InputError("--set " + flag + ": " + parts[i] + " is not a section");
+      }
+      cur.reset(cur[parts[i]]);  // rebind the handle (plain assignment would overwrite the node)
+    }
+    cur[parts.back()] = value;
+    source.overrides[key] = flag;
+  }
+  return root;
+}
+
+YamlReader::YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    throw InputError(Location("", node_) + ": " + (path_.empty() ? "document" : path_) + " = " + Describe(node_) +
+                     ": must be a map of keys");
+  }
+}
+
+std::string YamlReader::Location(const std::string& key, const YAML::Node& node) const {
+  // An overridden key (or a section containing it) reports the flag.
+  const std::string full = KeyPath(key);
+  for (const auto& [k, flag] : source_->overrides) {
+    if (k == full || full.rfind(k + ".", 0) == 0) return "--set " + flag;
+  }
+  YAML::Mark mark = YAML::Mark::null_mark();
+  if (node.IsDefined()) {
+    mark = node.Mark();
+  } else if (node_.IsDefined()) {
+    mark = node_.Mark();
+  }
+  if (mark.is_null() || mark.line < 0) return source_->file;
+  return source_->file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+void YamlReader::Fail(const std::string& key, const std::string& rule) const {
+  const YAML::Node child = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : Lookup(key);
+  throw InputError(Location(key, child) + ": " + KeyPath(key) + " = " + Describe(child) + ": " + rule);
+}
+
+bool YamlReader::Has(const std::string& key) const {
+  const YAML::Node n = Lookup(key);
+  return n.IsDefined() && !n.IsNull();
+}
+
+YAML::Node YamlReader::Lookup(const std::string& key) const {
+  // Const access never inserts keys; a missing key gives a plain undefined node (yaml-cpp's own
+  // "zombie" node for a missing key throws on most calls).
+  const YAML::Node& self = node_;
+  if (!self.IsDefined() || !self.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  YAML::Node n = self[key];
+  return n.IsDefined() ? n : YAML::Node(YAML::NodeType::Undefined);
+}
+
+YAML::Node YamlReader::Child(const std::string& key) {
+  used_.insert(key);
+  return Lookup(key);
+}
+
+double YamlReader::Number(const std::string& key, double fallback) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || std::isnan(v)) Fail(key, "must be a number");
+  return v;
+}
+
+double YamlReader::RequiredNumber(const std::string& key) {
+  if (!Has(key)) Fail(key, "is required");
+  return Number(key, 0.0);
+}
+
+int YamlReader::Integer(const std::string& key, int fallback) {
+  const double v = Number(key, fallback);
+  if (v != std::floor(v) || std::fabs(v) > 2e9) Fail(key, "must be an integer");
+  return static_cast<int>(v);
+}
+
+bool YamlReader::Bool(const std::string& key, bool fallback) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) Fail(key, "must be true or false");
+  return v;
+}
+
+std::string YamlReader::String(const std::string& key, const std::string& fallback) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (!n.IsScalar()) Fail(key, "must be a string");
+  return n.Scalar();
+}
+
+std::string YamlReader::RequiredString(const std::string& key) {
+  if (!Has(key)) Fail(key, "is required");
+  return String(key, "");
+}
+
+std::string YamlReader::Choice(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& choices) {
+  const std::string v = String(key, fallback);
+  for (const auto& c : choices) {
+    if (v == c) return v;
+  }
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i) list += (i ? ", " : "") + choices[i];
+  Fail(key, "must be one of " + list);
+}
+
+std::array<double, 3> YamlReader::Vector3(const std::string& key, const std::array<double, 3>& fallback) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (!n.IsSequence() || n.size() != 3) Fail(key, "must be a list of 3 numbers");
+  std::array<double, 3> v{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v[i]) || !std::isfinite(v[i])) {
+      Fail(key, "must be a list of 3 finite numbers");
+    }
+  }
+  return v;
+}
+
+std::array<double, 9> YamlReader::Matrix3(const std::string& key, const std::array<double, 9>& fallback) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  std::array<double, 9> m{};
+  auto number = [&](const YAML::Node& x, double& out) {
+    if (!x.IsScalar() || !YAML::convert<double>::decode(x, out) || !std::isfinite(out)) {
+      Fail(key, "must be 3 numbers (the diagonal) or 3 rows of 3 numbers");
+    }
+  };
+  if (!n.IsSequence() || n.size() != 3) Fail(key, "must be 3 numbers (the diagonal) or 3 rows of 3 numbers");
+  if (n[0].IsScalar()) {
+    for (std::size_t i = 0; i < 3; ++i) number(n[i], m[4 * i]);
+    return m;
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!n[i].IsSequence() || n[i].size() != 3) Fail(key, "must be 3 numbers (the diagonal) or 3 rows of 3 numbers");
+    for (std::size_t j = 0; j < 3; ++j) number(n[i][j], m[3 * i + j]);
+  }
+  return m;
+}
+
+YamlReader YamlReader::Section(const std::string& key) {
+  const YAML::Node n = Child(key);
+  if (n.IsDefined() && !n.IsNull() && !n.IsMap()) Fail(key, "must be a section (a map of keys)");
+  return YamlReader(n, KeyPath(key), source_);
+}
+
+std::vector<YamlReader> YamlReader::List(const std::string& key) {
+  const YAML::Node n = Child(key);
+  std::vector<YamlReader> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) Fail(key, "must be a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsMap()) Fail(key, "element " + std::to_string(i) + " must be a map of keys");
+    out.emplace_back(n[i], KeyPath(key) + "[" + std::to_string(i) + "]", source_);
+  }
+  return out;
+}
+
+void YamlReader::RejectUnknownKeys() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (!used_.count(key)) {
+      throw InputError(Location(key, kv.first) + ": " + KeyPath(key) + ": unknown key (check the spelling; the " +
+                       "README lists every key)");
+    }
+  }
+}
+
+}  // namespace magsim

@@ -1,0 +1,74 @@
+#pragma once
+/// Strict YAML reading for configuration sections (STYLE.md point 7-8): every key is consumed by a
+/// typed getter, unknown keys are rejected, and every error names `file:line:column`, the dotted key
+/// path and the rule broken, e.g.
+///   configs/x.yaml:12:5: controller.roll.P = -1: must be ≥ 0
+/// Values changed by `--set KEY=VALUE` are reported as coming from that flag instead of a line.
+#include <array>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace magsim {
+
+/// Shared by all readers of one document: the file name and which dotted keys came from --set.
+struct YamlSource {
+  std::string file;
+  std::map<std::string, std::string> overrides;  ///< dotted key → "KEY=VALUE" as given
+};
+
+/// Loads `path` and applies `--set` overrides (each "dotted.key=VALUE", VALUE parsed as YAML).
+/// Throws InputError for an unreadable file, a YAML syntax error (with line:column) or a bad override.
+YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
+                                 YamlSource& source);
+
+class YamlReader {
+ public:
+  YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source);
+
+  bool Has(const std::string& key) const;
+  double Number(const std::string& key, double fallback);
+  double RequiredNumber(const std::string& key);
+  int Integer(const std::string& key, int fallback);
+  bool Bool(const std::string& key, bool fallback);
+  std::string String(const std::string& key, const std::string& fallback);
+  std::string RequiredString(const std::string& key);
+  /// One of `choices`.
+  std::string Choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
+  std::array<double, 3> Vector3(const std::string& key, const std::array<double, 3>& fallback);
+  /// A 3×3 matrix given as three rows, or its diagonal as three numbers.
+  std::array<double, 9> Matrix3(const std::string& key, const std::array<double, 9>& fallback);
+
+  /// Sub-section (a map); an absent key gives an empty section whose getters return the fallbacks.
+  YamlReader Section(const std::string& key);
+  /// Elements of a sequence, each as a reader (for lists of maps).
+  std::vector<YamlReader> List(const std::string& key);
+
+  /// Rejects every key of this map that no getter asked for. Call after reading a section.
+  void RejectUnknownKeys() const;
+
+  /// Throws InputError "<location>: <path.key> = <value>: <rule>".
+  [[noreturn]] void Fail(const std::string& key, const std::string& rule) const;
+  /// Checks a numeric rule and fails with it.
+  void Require(bool ok, const std::string& key, const std::string& rule) const {
+    if (!ok) Fail(key, rule);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  YAML::Node Child(const std::string& key);  // marks the key as used
+  YAML::Node Lookup(const std::string& key) const;
+  std::string KeyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string Location(const std::string& key, const YAML::Node& node) const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const YamlSource> source_;
+  std::set<std::string> used_;
+};
+
+}  // namespace magsim

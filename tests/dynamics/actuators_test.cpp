@@ -1,0 +1,119 @@
+// Truth sources: hand-computed cross products; the limit definitions (never exceeded, direction kept,
+// momentum never pushed beyond its limit) checked over 10⁴ random commands with a fixed seed.
+#include "dynamics/actuators.hpp"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "fieldmodels/input_error.hpp"
+
+namespace magsim {
+namespace {
+
+constexpr int kTrials = 10000;
+// Scaling by 1/ratio rounds once per component: the result may exceed the limit by 1 ulp.
+constexpr double kTolLimitRelative = 4.0 * std::numeric_limits<double>::epsilon();
+
+TEST(dynamics_actuators, UnlimitedPassesCommandsThroughAndComputesTorque) {
+  // m = (2, 0, 0) A·m², B = (0, 3e-5, 0) T: m × B = (0, 0, 6e-5) N·m; τ_w = 1e-4 adds (0, 1e-4, 0).
+  const ActuatorOutput out = ApplyActuators({2.0, 7.0, 0.0}, 1e-4, 0.0, {0.0, 3e-5, 0.0}, ActuatorLimits{});
+  EXPECT_EQ(out.m_B_Am2, Eigen::Vector3d(2.0, 0.0, 0.0));  // the y command is dropped: no y rod
+  EXPECT_EQ(out.tau_wheel_Nm, 1e-4);
+  EXPECT_LT((out.T_mag_B_Nm - Eigen::Vector3d(0.0, 0.0, 6e-5)).norm(), 1e-20);
+  EXPECT_LT((out.tau_B_Nm - Eigen::Vector3d(0.0, 1e-4, 6e-5)).norm(), 1e-20);
+  EXPECT_FALSE(out.rod_saturated);
+  EXPECT_FALSE(out.wheel_saturated);
+}
+
+TEST(dynamics_actuators, RodSaturationKeepsDirectionAndNeverExceedsLimit) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> dipole(-100.0, 100.0), field(-5e-5, 5e-5);
+  ActuatorLimits limits;
+  limits.max_rod_dipole_Am2 = 30.0;
+  int saturated = 0;
+  for (int i = 0; i < kTrials; ++i) {
+    const Eigen::Vector3d m_cmd(dipole(rng), dipole(rng), dipole(rng));
+    const Eigen::Vector3d B(field(rng), field(rng), field(rng));
+    const ActuatorOutput out = ApplyActuators(m_cmd, 0.0, 0.0, B, limits);
+    const double cap = limits.max_rod_dipole_Am2 * (1.0 + kTolLimitRelative);
+    ASSERT_LE(std::fabs(out.m_B_Am2.x()), cap);
+    ASSERT_LE(std::fabs(out.m_B_Am2.z()), cap);
+    ASSERT_EQ(out.m_B_Am2.y(), 0.0);
+    // Same direction in the (x, z) plane: 2-D cross product 0, dot product positive.
+    const double cross = m_cmd.x() * out.m_B_Am2.z() - m_cmd.z() * out.m_B_Am2.x();
+    ASSERT_NEAR(cross, 0.0, 1e-12 * std::hypot(m_cmd.x(), m_cmd.z()) * limits.max_rod_dipole_Am2);
+    ASSERT_GT(m_cmd.x() * out.m_B_Am2.x() + m_cmd.z() * out.m_B_Am2.z(), 0.0);
+    const bool over = std::max(std::fabs(m_cmd.x()), std::fabs(m_cmd.z())) > limits.max_rod_dipole_Am2;
+    ASSERT_EQ(out.rod_saturated, over);
+    if (over) {
+      ++saturated;
+      // The worst axis sits exactly at the limit.
+      ASSERT_NEAR(std::max(std::fabs(out.m_B_Am2.x()), std::fabs(out.m_B_Am2.z())), limits.max_rod_dipole_Am2, 1e-13);
+    } else {
+      ASSERT_EQ(out.m_B_Am2.x(), m_cmd.x());
+      ASSERT_EQ(out.m_B_Am2.z(), m_cmd.z());
+    }
+    ASSERT_LT((out.T_mag_B_Nm - out.m_B_Am2.cross(B)).norm(), 1e-25);
+  }
+  EXPECT_GT(saturated, kTrials / 2);  // the sample really exercised the saturated branch
+}
+
+TEST(dynamics_actuators, WheelTorqueClippedToLimit) {
+  ActuatorLimits limits;
+  limits.max_wheel_torque_Nm = 0.01;
+  ActuatorOutput out = ApplyActuators(Eigen::Vector3d::Zero(), 0.05, 0.0, Eigen::Vector3d::Zero(), limits);
+  EXPECT_EQ(out.tau_wheel_Nm, 0.01);
+  EXPECT_TRUE(out.wheel_saturated);
+  out = ApplyActuators(Eigen::Vector3d::Zero(), -0.05, 0.0, Eigen::Vector3d::Zero(), limits);
+  EXPECT_EQ(out.tau_wheel_Nm, -0.01);
+  EXPECT_EQ(out.tau_B_Nm, Eigen::Vector3d(0.0, -0.01, 0.0));
+  out = ApplyActuators(Eigen::Vector3d::Zero(), 0.005, 0.0, Eigen::Vector3d::Zero(), limits);
+  EXPECT_EQ(out.tau_wheel_Nm, 0.005);
+  EXPECT_FALSE(out.wheel_saturated);
+}
+
+TEST(dynamics_actuators, WheelMomentumLimitBlocksOnlyTheOutwardDirection) {
+  // ḣ_w = −τ_w: at h_w = +max a negative τ_w would raise h_w further and is zeroed; a positive one
+  // brings the wheel back and passes. Mirror image at −max.
+  ActuatorLimits limits;
+  limits.max_wheel_momentum_Nms = 1.0;
+  const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+  EXPECT_EQ(ApplyActuators(none, -0.01, 1.0, none, limits).tau_wheel_Nm, 0.0);
+  EXPECT_TRUE(ApplyActuators(none, -0.01, 1.0, none, limits).wheel_saturated);
+  EXPECT_EQ(ApplyActuators(none, -0.01, 1.5, none, limits).tau_wheel_Nm, 0.0);  // over the limit
+  EXPECT_EQ(ApplyActuators(none, +0.01, 1.0, none, limits).tau_wheel_Nm, 0.01);
+  EXPECT_EQ(ApplyActuators(none, +0.01, -1.0, none, limits).tau_wheel_Nm, 0.0);
+  EXPECT_EQ(ApplyActuators(none, -0.01, -1.0, none, limits).tau_wheel_Nm, -0.01);
+  EXPECT_EQ(ApplyActuators(none, -0.01, 0.99, none, limits).tau_wheel_Nm, -0.01);  // inside: free
+  EXPECT_FALSE(ApplyActuators(none, -0.01, 0.99, none, limits).wheel_saturated);
+
+  // Random property: the delivered τ_w never exceeds its limit nor points outward at the limit.
+  limits.max_wheel_torque_Nm = 0.02;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> tau(-0.05, 0.05), h(-1.5, 1.5);
+  for (int i = 0; i < kTrials; ++i) {
+    const double h_w = h(rng);
+    const double tau_w = ApplyActuators(none, tau(rng), h_w, none, limits).tau_wheel_Nm;
+    ASSERT_LE(std::fabs(tau_w), limits.max_wheel_torque_Nm);
+    if (h_w >= limits.max_wheel_momentum_Nms) {
+      ASSERT_GE(tau_w, 0.0);
+    }
+    if (h_w <= -limits.max_wheel_momentum_Nms) {
+      ASSERT_LE(tau_w, 0.0);
+    }
+  }
+}
+
+TEST(dynamics_actuators, CheckActuatorLimits) {
+  EXPECT_NO_THROW(CheckActuatorLimits(ActuatorLimits{}));  // infinite = unlimited
+  EXPECT_THROW(CheckActuatorLimits(ActuatorLimits{0.0}), InputError);
+  EXPECT_THROW(CheckActuatorLimits(ActuatorLimits{30.0, -1.0}), InputError);
+  EXPECT_THROW(CheckActuatorLimits(ActuatorLimits{30.0, 0.01, std::nan("")}), InputError);
+}
+
+}  // namespace
+}  // namespace magsim

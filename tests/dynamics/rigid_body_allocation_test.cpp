@@ -1,0 +1,41 @@
+// RigidBodyPlant::Step runs ~72 000 times per simulated maneuver and must not touch the heap.
+// Truth source: a counting replacement of the global operator new (this test is its own executable so
+// the replacement affects nothing else). Eigen fixed-size types never allocate; odeint with a
+// std::array state keeps its stage buffers on the stack — this test pins both.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "dynamics/rigid_body.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace magsim {
+namespace {
+
+TEST(dynamics_rigid_body_allocation, StepDoesNotAllocate) {
+  const RigidBodyPlant plant(Eigen::Vector3d(30.0, 40.0, 20.0).asDiagonal());
+  RigidBodyState s;
+  s.w_BI_B_rad_s = Eigen::Vector3d(0.01, -0.02, 0.03);
+  s.wheel_momentum_Nms = 0.1;
+  const long before = g_allocations.load();
+  for (int k = 0; k < 1000; ++k) s = plant.Step(s, Eigen::Vector3d(1e-5, 0.0, -1e-5), 1e-4, 0.1);
+  const long after = g_allocations.load();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_TRUE(s.w_BI_B_rad_s.allFinite());
+}
+
+}  // namespace
+}  // namespace magsim
