@@ -7,6 +7,8 @@ add_library(magsim_sim
   field_source.cpp
   closed_loop.cpp
   run_outputs.cpp
+  number_format.cpp
+  async_loop_logs.cpp
   run_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

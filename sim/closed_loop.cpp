@@ -72,7 +72,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
   const CircularOrbit orbit({c.orbit.altitude_m, c.orbit.inclination_rad, c.orbit.raan_rad,
                              c.orbit.arg_latitude_rad, c.orbit.j2_raan_drift});
   const Eigen::Matrix3d inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-      c.spacecraft.inertia_kgm2.data());
+      c.spacecraft.inertia_kgm2.data()) * c.spacecraft.inertia_scale;
   const RigidBodyPlant plant(inertia);
   std::array<PdGains, 3> gains;
   for (int i = 0; i < 3; ++i) {

@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
+#include "sim/async_loop_logs.hpp"
 #include "sim/run_outputs.hpp"
 
 namespace magsim {
@@ -19,22 +21,21 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   if (ec || !fs::is_directory(directory)) {
     throw InputError("--output " + directory + ": cannot create the output directory (" + ec.message() + ")");
   }
-  std::vector<std::unique_ptr<LoopCsvWriter>> logs;
+  std::vector<std::string> log_paths;
   if (config.log_interval_s > 0) {
-    for (const auto& loop : config.loops) {
-      logs.push_back(std::make_unique<LoopCsvWriter>((fs::path(directory) / (loop.name + ".csv")).string()));
-    }
+    for (const auto& loop : config.loops) log_paths.push_back((fs::path(directory) / (loop.name + ".csv")).string());
   }
+  std::optional<AsyncLoopLogs> logs;
   SampleSink sink;
-  if (!logs.empty()) sink = [&logs](std::size_t i, const LoopSample& s) { logs[i]->Write(s); };
+  if (!log_paths.empty()) {
+    logs.emplace(log_paths);
+    sink = [&logs](std::size_t i, const LoopSample& s) { logs->Write(i, s); };
+  }
   RunSummary summary = RunClosedLoop(config, sink);
 
   // Everything is complete: only now do the files appear under their names.
-  std::vector<std::string> written;
-  for (std::size_t i = 0; i < logs.size(); ++i) {
-    logs[i]->Commit();
-    written.push_back((fs::path(directory) / (config.loops[i].name + ".csv")).string());
-  }
+  if (logs) logs->Finish();
+  std::vector<std::string> written = log_paths;
   AtomicOutputFile json((fs::path(directory) / "summary.json").string());
   WriteSummaryJson(config, summary, json.stream());
   AtomicOutputFile csv((fs::path(directory) / "summary.csv").string());

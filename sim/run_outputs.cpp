@@ -1,24 +1,13 @@
 #include "run_outputs.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include "fieldmodels/constants.hpp"
 #include "sim/json_writer.hpp"
+#include "sim/number_format.hpp"
 
 namespace magsim {
 namespace {
-
-// Ten significant digits: ample for plots and far cheaper to format than shortest round-trip text.
-void AppendNumber(std::string& out, double v) {
-  char buf[32];
-  if (!std::isfinite(v)) {
-    out += "nan";
-    return;
-  }
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, ptr);
-}
 
 const LoopMetrics* FindLoop(const RunSummary& s, const std::string& name) {
   for (const auto& L : s.loops) {
@@ -73,7 +62,7 @@ void LoopCsvWriter::Write(const LoopSample& s) {
   for (double v : values) {
     if (!first) buffer_ += ',';
     first = false;
-    AppendNumber(buffer_, v);
+    AppendNumber9(buffer_, v);
   }
   buffer_ += '\n';
   if (buffer_.size() > (1 << 16)) Flush();

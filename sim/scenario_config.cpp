@@ -84,6 +84,8 @@ void ReadSpacecraft(YamlReader r, SpacecraftConfig& s) {
       r.Require(std::fabs(a - b) <= 1e-12 * std::fabs(s.inertia_kgm2[0]), "inertia_kgm2", "must be symmetric");
     }
   }
+  s.inertia_scale = r.Number("inertia_scale", 1.0);
+  r.Require(std::isfinite(s.inertia_scale) && s.inertia_scale > 0.0, "inertia_scale", "must be finite and > 0");
   s.initial_attitude_rad = Radians(r.Vector3("initial_attitude_deg", {0, 0, 0}));
   s.initial_rate_rad_s = Radians(r.Vector3("initial_rate_deg_s", {0, 0, 0}));
   s.initial_wheel_momentum_Nms = r.Number("initial_wheel_momentum_Nms", 0.0);

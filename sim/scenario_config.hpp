@@ -24,6 +24,7 @@ struct OrbitConfig {                   // section `orbit`
 
 struct SpacecraftConfig {              // section `spacecraft`
   std::array<double, 9> inertia_kgm2{30, 0, 0, 0, 40, 0, 0, 0, 20};  ///< row-major [kg·m²]
+  double inertia_scale{1.0};            ///< multiplies inertia_kgm2 (Monte Carlo mass-property dispersion) [-]
   std::array<double, 3> initial_attitude_rad{0, 0, 0};  ///< roll, pitch, yaw of B relative to O [rad]
   std::array<double, 3> initial_rate_rad_s{0, 0, 0};    ///< w_BO_B [rad/s]
   double initial_wheel_momentum_Nms{0.0};               ///< [N·m·s]

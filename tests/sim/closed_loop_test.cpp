@@ -1,0 +1,124 @@
+// Closed-loop runs: invariants of the three-loop simulation and byte-identical determinism.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fieldmodels/constants.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/run_command.hpp"
+#include "sim/run_outputs.hpp"
+#include "sim/scenario_config.hpp"
+
+namespace magsim {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kPaperConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
+
+ScenarioConfig Short(std::vector<std::string> sets) {
+  sets.push_back("duration_s=600");
+  return LoadScenarioConfig(kPaperConfig, sets);
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Invariant (paper Eq. 24 is the exact inverse of the torque map): when the allocation's model IS the
+// truth and nothing saturates or is near-singular, the applied torque equals the commanded torque.
+// An equatorial orbit keeps B_y large (the field is mostly along the orbit normal).
+TEST(ClosedLoop, AllocationWithTheTrueFieldAppliesTheCommandedTorque) {
+  ScenarioConfig c = Short({"orbit.sun_synchronous=false", "orbit.inclination_deg=0", "output.log_interval_s=0.5"});
+  double worst = 0.0;
+  long long checked = 0;
+  const RunSummary s = RunClosedLoop(c, [&](std::size_t loop, const LoopSample& x) {
+    if (c.loops[loop].name != "igrf" || x.time_s >= c.duration_s) return;
+    const double scale = x.T_commanded_B_Nm.norm();
+    if (scale == 0.0) return;
+    worst = std::max(worst, (x.T_applied_B_Nm - x.T_commanded_B_Nm).norm() / scale);
+    ++checked;
+  });
+  EXPECT_EQ(s.loops[2].near_singular_steps, 0);
+  EXPECT_EQ(checked, c.StepCount());
+  EXPECT_LT(worst, 1e-12);  // round-off of m × B with |m|·|B| ≈ |T|
+}
+
+// Invariant: a loop whose on-board model equals the truth model is the same computation whichever
+// name it has, so with truth = dipole the "dipole" and "igrf"-named loops agree exactly: penalty 0.
+TEST(ClosedLoop, IdenticalModelsGiveExactlyZeroPenalty) {
+  ScenarioConfig c = Short({"output.log_interval_s=0"});
+  c.truth = c.loops[1].model;  // truth = IGRF12 dipole
+  c.loops[2].model = c.loops[1].model;
+  const RunSummary s = RunClosedLoop(c);
+  const Penalties p = ComputePenalties(s);
+  EXPECT_EQ(p.roll, 0.0);
+  EXPECT_EQ(p.yaw, 0.0);
+  EXPECT_EQ(p.dipole_energy, 0.0);
+}
+
+// Equilibrium: principal axes aligned with O and rotating with it (w_BI_B = (0, −n, 0)) is a
+// torque-free relative equilibrium; with a zero command the ideal loop stays there.
+TEST(ClosedLoop, ZeroCommandAtEquilibriumStaysPut) {
+  // Without the J2 nodal drift O turns exactly about its y axis at the mean motion.
+  ScenarioConfig c = Short({"output.log_interval_s=0", "orbit.j2_raan_drift=false"});
+  c.commands[0].angles_rad = {0, 0, 0};
+  const RunSummary s = RunClosedLoop(c);
+  for (double a : s.loops[0].final_attitude_rad) EXPECT_LT(std::fabs(a), 1e-9);
+  EXPECT_LT(s.loops[0].effort_applied_Nms.norm(), 1e-12);
+}
+
+// The effort integrals are ∫|T| dt with inputs constant over a step: recompute them independently
+// from a log written at every step.
+TEST(ClosedLoop, EffortIntegralsMatchTheLoggedTorques) {
+  ScenarioConfig c = Short({"output.log_interval_s=0.5"});
+  std::vector<Eigen::Vector3d> applied(c.loops.size(), Eigen::Vector3d::Zero());
+  std::vector<double> dipole(c.loops.size(), 0.0);
+  const RunSummary s = RunClosedLoop(c, [&](std::size_t loop, const LoopSample& x) {
+    if (x.time_s >= c.duration_s) return;  // the final sample has no step after it
+    applied[loop] += x.T_applied_B_Nm.cwiseAbs() * c.step_s;
+    dipole[loop] += (std::fabs(x.m_B_Am2.x()) + std::fabs(x.m_B_Am2.z())) * c.step_s;
+  });
+  for (std::size_t i = 0; i < c.loops.size(); ++i) {
+    EXPECT_NEAR((applied[i] - s.loops[i].effort_applied_Nms).norm(), 0.0, 1e-12 * applied[i].norm()) << i;
+    EXPECT_NEAR(dipole[i], s.loops[i].dipole_effort_Am2s, 1e-12 * std::max(1.0, dipole[i])) << i;
+  }
+}
+
+TEST(ClosedLoop, PenaltyDefinition) {
+  EXPECT_DOUBLE_EQ(PenaltyPercent(115.0, 100.0), 15.0);
+  EXPECT_TRUE(std::isnan(PenaltyPercent(1.0, 0.0)));
+}
+
+// Determinism: the same configuration gives byte-identical logs and summary.csv, and summary.json
+// identical except its wall_time_s line.
+TEST(ClosedLoop, SameConfigGivesByteIdenticalOutputs) {
+  const ScenarioConfig c = Short({"output.log_interval_s=5"});
+  const fs::path base = fs::temp_directory_path() / ("magsim_det_" + std::to_string(::getpid()));
+  RunAndWrite(c, (base / "a").string());
+  RunAndWrite(c, (base / "b").string());
+  for (const char* f : {"ideal.csv", "dipole.csv", "igrf.csv", "summary.csv"}) {
+    const std::string a = ReadFile(base / "a" / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, ReadFile(base / "b" / f)) << f;
+  }
+  auto without_wall_time = [](std::string s) {
+    const auto p = s.find("\"wall_time_s\"");
+    return s.erase(p, s.find('\n', p) - p);
+  };
+  EXPECT_EQ(without_wall_time(ReadFile(base / "a" / "summary.json")),
+            without_wall_time(ReadFile(base / "b" / "summary.json")));
+  for (const auto& e : fs::directory_iterator(base / "a")) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "temporary file left: " << e.path();
+  }
+  fs::remove_all(base);
+}
+
+}  // namespace
+}  // namespace magsim

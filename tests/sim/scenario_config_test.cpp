@@ -1,0 +1,179 @@
+// Configuration loading: every bad input gives the promised message (file:line:column or the --set
+// flag, the dotted key, the rule), and --set overrides reach the resolved configuration.
+// Truth source: the messages and rules are the documented interface (README "Configuration").
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "fieldmodels/constants.hpp"
+#include "fieldmodels/input_error.hpp"
+#include "sim/scenario_config.hpp"
+
+namespace magsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPaperConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
+
+// A minimal valid scenario; tests replace single lines to break it.
+const std::string kMinimal =
+    "epoch: 2016-01-01T00:00:00Z\n"               // line 1
+    "duration_s: 100\n"                            // line 2
+    "step_s: 0.5\n"                                // line 3
+    "orbit:\n"                                     // line 4
+    "  altitude_km: 500\n"                         // line 5
+    "  inclination_deg: 60\n"                      // line 6
+    "controller:\n"                                // line 7
+    "  roll: {P: 0.001, D_s: 2000, N_rad_s: 1}\n"  // line 8
+    "  pitch: {P: 0.0015, D_s: 1100}\n"            // line 9
+    "  yaw: {P: 0.0015, D_s: 1100}\n"              // line 10
+    "commands:\n"                                  // line 11
+    "  - {time_s: 0, roll_deg: 5, yaw_deg: -3}\n"  // line 12
+    "field:\n"                                     // line 13
+    "  truth: {model: IGRF12}\n"                   // line 14
+    "loops:\n"                                     // line 15
+    "  - {name: ideal, actuation: ideal}\n";       // line 16
+
+class ConfigFile : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& text) {
+    static int counter = 0;
+    const fs::path dir = fs::temp_directory_path() / ("magsim_cfg_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path p = dir / ("case" + std::to_string(counter++) + ".yaml");
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  // The InputError message of loading `text` (with overrides), or "" if it loaded.
+  std::string ErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+    path_ = Write(text);
+    try {
+      LoadScenarioConfig(path_, sets);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  static std::string Replace(std::string text, const std::string& from, const std::string& to) {
+    const auto pos = text.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    return text.replace(pos, from.size(), to);
+  }
+  std::string path_;
+};
+
+TEST_F(ConfigFile, MinimalConfigLoadsWithDocumentedDefaults) {
+  const ScenarioConfig c = LoadScenarioConfig(Write(kMinimal));
+  EXPECT_DOUBLE_EQ(c.orbit.altitude_m, 500e3);
+  EXPECT_DOUBLE_EQ(c.orbit.inclination_rad, 60.0 * kDegToRad);
+  EXPECT_EQ(c.StepCount(), 200);
+  EXPECT_EQ(c.StepsPerControlSample(), 1);  // control_period_s defaults to the step
+  EXPECT_EQ(c.controller.derivative_on, "measurement");
+  EXPECT_TRUE(std::isinf(c.actuators.max_rod_dipole_Am2));
+  EXPECT_DOUBLE_EQ(c.controller.gains[1].N_rad_s, 1.0);
+}
+
+TEST_F(ConfigFile, UnknownKeyNamesFileLineColumnAndKey) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "  inclination_deg: 60\n", "  inclination_deg: 60\n  altitud_km: 3\n"));
+  EXPECT_NE(msg.find(path_ + ":7:3: orbit.altitud_km: unknown key"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, WrongTypeNamesLineKeyValueAndRule) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "altitude_km: 500", "altitude_km: high"));
+  EXPECT_NE(msg.find(path_ + ":5:16: orbit.altitude_km = high: must be a number"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, NegativeGainIsRejectedWithItsPath) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "P: 0.001", "P: -1"));
+  EXPECT_NE(msg.find(":8:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("controller.roll.P = -1: must be finite and ≥ 0"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, MissingRequiredKey) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "duration_s: 100\n", ""));
+  EXPECT_NE(msg.find("duration_s = (empty): is required"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, DurationMustBeWholeNumberOfSteps) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "duration_s: 100", "duration_s: 100.2"));
+  EXPECT_NE(msg.find(":2:13: duration_s = 100.2: must be a whole multiple of step_s"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, BadEpoch) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "2016-01-01T00:00:00Z", "2016-13-01T00:00:00Z"));
+  EXPECT_NE(msg.find(":1:8: epoch = 2016-13-01T00:00:00Z: expected a UTC ISO-8601 time"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, SunSynchronousConflictsWithAnExplicitInclination) {
+  const std::string msg =
+      ErrorOf(Replace(kMinimal, "  inclination_deg: 60\n", "  inclination_deg: 60\n  sun_synchronous: true\n"));
+  EXPECT_NE(msg.find("orbit.inclination_deg = 60: conflicts with sun_synchronous: true"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, AllocationLoopNeedsAModelAndNamesAreUnique) {
+  std::string msg = ErrorOf(kMinimal + "  - {name: igrf, actuation: allocation}\n");
+  EXPECT_NE(msg.find(":17:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("loops[1].model = (empty): an allocation loop needs its on-board field model"), std::string::npos)
+      << msg;
+  msg = ErrorOf(kMinimal + "  - {name: ideal, actuation: ideal}\n");
+  EXPECT_NE(msg.find("loops[1].name = ideal: must be unique"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + "  - {name: q, model: {model: IGRF12, kind: quadrupol}}\n");
+  EXPECT_NE(msg.find("loops[1].model.kind = quadrupol: must be one of reference, centered_dipole"), std::string::npos)
+      << msg;
+}
+
+TEST_F(ConfigFile, YamlSyntaxErrorHasLineAndColumn) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "  altitude_km: 500\n", "  altitude_km: [500\n"));
+  EXPECT_NE(msg.find(path_ + ":"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("YAML syntax error"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, SetOverridesReachTheConfiguration) {
+  const std::string p = Write(kMinimal);
+  const ScenarioConfig c = LoadScenarioConfig(
+      p, {"orbit.altitude_km=600", "actuators.rods.max_dipole_Am2=30", "disturbances.gravity_gradient=true",
+          "orbit.raan_deg=45"});
+  EXPECT_DOUBLE_EQ(c.orbit.altitude_m, 600e3);
+  EXPECT_DOUBLE_EQ(c.actuators.max_rod_dipole_Am2, 30.0);
+  EXPECT_TRUE(c.disturbances.gravity_gradient);
+  EXPECT_DOUBLE_EQ(c.orbit.raan_rad, 45.0 * kDegToRad);
+}
+
+TEST_F(ConfigFile, BadSetValueNamesTheFlag) {
+  std::string msg = ErrorOf(kMinimal, {"orbit.altitude_km=abc"});
+  EXPECT_NE(msg.find("--set orbit.altitude_km=abc: orbit.altitude_km = abc: must be a number"), std::string::npos)
+      << msg;
+  msg = ErrorOf(kMinimal, {"orbit.altitude_km"});
+  EXPECT_NE(msg.find("--set orbit.altitude_km: expected KEY=VALUE"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal, {"orbit.altitude_km.x=3"});
+  EXPECT_NE(msg.find("altitude_km is not a section"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal, {"orbit.nonsense=3"});
+  EXPECT_NE(msg.find("--set orbit.nonsense=3: orbit.nonsense: unknown key"), std::string::npos) << msg;
+}
+
+TEST(PaperConfig, LoadsWithTheSectionFourFiveValues) {
+  const ScenarioConfig c = LoadScenarioConfig(kPaperConfig);
+  // Paper Section 4.5: I = diag(30, 40, 20), 500 km sun-synchronous, gains, commands roll 5°, yaw −3°.
+  EXPECT_EQ(c.spacecraft.inertia_kgm2, (std::array<double, 9>{30, 0, 0, 0, 40, 0, 0, 0, 20}));
+  EXPECT_DOUBLE_EQ(c.orbit.altitude_m, 500e3);
+  EXPECT_TRUE(c.orbit.sun_synchronous);
+  EXPECT_NEAR(c.orbit.inclination_rad * kRadToDeg, 97.40, 0.01);
+  EXPECT_DOUBLE_EQ(c.controller.gains[0].P, 0.001);
+  EXPECT_DOUBLE_EQ(c.controller.gains[0].D_s, 2000);
+  EXPECT_DOUBLE_EQ(c.controller.gains[2].P, 0.0015);
+  EXPECT_DOUBLE_EQ(c.controller.gains[2].D_s, 1100);
+  ASSERT_EQ(c.commands.size(), 1u);
+  EXPECT_NEAR(c.commands[0].angles_rad[0] * kRadToDeg, 5.0, 1e-12);
+  EXPECT_NEAR(c.commands[0].angles_rad[2] * kRadToDeg, -3.0, 1e-12);
+  ASSERT_EQ(c.loops.size(), 3u);
+  EXPECT_EQ(c.loops[1].model.kind, "dipole");
+  EXPECT_EQ(c.truth.model, "IGRF12");
+}
+
+}  // namespace
+}  // namespace magsim
