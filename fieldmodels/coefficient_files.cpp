@@ -116,9 +116,12 @@ CoefficientModel ReadShc(std::istream& in, const std::string& path, const std::s
 
   std::vector<GaussCoefficients> sets(ntimes, GaussCoefficients(nmax));
   std::vector<char> seen_g(TriangularIndex(nmax + 1, 0), 0), seen_h(seen_g.size(), 0);
-  // (n, m) of a g row with m > 0 whose h row must come next.
-  std::optional<std::pair<int, int>> pending_h;
-  int pending_h_line = 0;
+  // (n, m) of a g row with m > 0 whose h row must come next (n = 0: none pending).
+  struct PendingH {
+    int n{0}, m{0}, line{0};
+    explicit operator bool() const { return n != 0; }
+    bool Is(int nn, int mm) const { return n == nn && m == mm; }
+  } pending_h;
   const int expected_rows = (nmax + 1) * (nmax + 1) - 1;  // Σ_{n=1}^{N} (2n + 1)
   int rows = 0;
   while (auto row = r.NextRow(true)) {
@@ -131,13 +134,13 @@ CoefficientModel ReadShc(std::istream& in, const std::string& path, const std::s
     const int m = std::abs(m_signed);
     CheckDegreeOrder(r, n, m, nmin, nmax);
     bool is_h = m_signed < 0;
-    if (!is_h && pending_h && pending_h->first == n && pending_h->second == m) is_h = true;
-    if (is_h && !(pending_h && pending_h->first == n && pending_h->second == m)) {
+    if (!is_h && pending_h.Is(n, m)) is_h = true;
+    if (is_h && !pending_h.Is(n, m)) {
       r.Fail("h row for (n, m) = (" + Str(n) + ", " + Str(m) + ") does not follow its g row");
     }
     if (!is_h && pending_h) {
-      r.Fail("missing h row for (n, m) = (" + Str(pending_h->first) + ", " + Str(pending_h->second) +
-             ") after the g row on line " + Str(pending_h_line));
+      r.Fail("missing h row for (n, m) = (" + Str(pending_h.n) + ", " + Str(pending_h.m) +
+             ") after the g row on line " + Str(pending_h.line));
     }
     const int k = TriangularIndex(n, m);
     auto& seen = is_h ? seen_h : seen_g;
@@ -149,17 +152,11 @@ CoefficientModel ReadShc(std::istream& in, const std::string& path, const std::s
       const double v = r.Number((*row)[2 + j], "a coefficient");
       (is_h ? sets[j].h_nT : sets[j].g_nT)[k] = v;
     }
-    if (!is_h && m > 0) {
-      pending_h = std::make_pair(n, m);
-      pending_h_line = r.line_number();
-    } else {
-      pending_h.reset();
-    }
+    pending_h = !is_h && m > 0 ? PendingH{n, m, r.line_number()} : PendingH{};
     ++rows;
   }
   if (pending_h) {
-    r.Fail("truncated file: missing h row for (n, m) = (" + Str(pending_h->first) + ", " + Str(pending_h->second) +
-           ")");
+    r.Fail("truncated file: missing h row for (n, m) = (" + Str(pending_h.n) + ", " + Str(pending_h.m) + ")");
   }
   if (rows != expected_rows) {
     for (int n = 1; n <= nmax; ++n) {

@@ -78,6 +78,8 @@ void PrintEffortTable(const ScenarioConfig& c, const RunSummary& s, std::ostream
                   "roll+yaw %+.1f %%; dipole effort %+.1f %%, dipole energy %+.1f %%\n",
                   p.roll, p.yaw, p.roll_yaw, p.dipole_effort, p.dipole_energy);
     out << line;
+  } else {
+    out << "\npenalty of the dipole model vs igrf: " << p.note << '\n';
   }
 }
 

@@ -82,7 +82,16 @@ Penalties ComputePenalties(const RunSummary& s) {
   Penalties p;
   const LoopMetrics* d = FindLoop(s, "dipole");
   const LoopMetrics* r = FindLoop(s, "igrf");
-  if (!d || !r) return p;
+  if (!d || !r) {
+    p.note = "no loops named dipole and igrf";
+    return p;
+  }
+  if (d->status != "ok" || r->status != "ok") {
+    // A diverged loop's integrals measure the divergence, not the field model: no penalty.
+    p.note = "not computed: loop " + (d->status != "ok" ? d->name : r->name) + " is " +
+             (d->status != "ok" ? d->status : r->status);
+    return p;
+  }
   p.available = true;
   p.roll = PenaltyPercent(d->effort_applied_Nms.x(), r->effort_applied_Nms.x());
   p.yaw = PenaltyPercent(d->effort_applied_Nms.z(), r->effort_applied_Nms.z());
@@ -128,6 +137,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   const Penalties p = ComputePenalties(s);
   j.BeginObject("penalty_percent");
   j.String("definition", "100 (E_dipole - E_igrf) / E_igrf of the applied effort integrals");
+  if (!p.available) j.String("note", p.note);
   j.Number("roll", p.roll);
   j.Number("yaw", p.yaw);
   j.Number("roll_yaw", p.roll_yaw);

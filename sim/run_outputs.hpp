@@ -1,6 +1,7 @@
 #pragma once
 /// Writers for the files of one run: per-loop CSV logs (streamed, headers with units), summary.json
 /// (metrics, penalties and the resolved scenario) and summary.csv (one line per loop).
+#include <cmath>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -28,11 +29,13 @@ class LoopCsvWriter {
   std::string buffer_;
 };
 
-/// The penalties of the `dipole` loop against the `igrf` loop (NaN when either is missing).
+/// The penalties of the `dipole` loop against the `igrf` loop; NaN (and a note saying why) when
+/// either loop is missing or did not finish with status ok.
 struct Penalties {
   double roll{std::nan("")}, yaw{std::nan("")}, roll_yaw{std::nan("")};
   double dipole_effort{std::nan("")}, dipole_energy{std::nan("")};
   bool available{false};
+  std::string note;
 };
 Penalties ComputePenalties(const RunSummary& summary);
 
