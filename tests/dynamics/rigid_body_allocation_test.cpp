@@ -2,25 +2,12 @@
 // Truth source: a counting replacement of the global operator new (this test is its own executable so
 // the replacement affects nothing else). Eigen fixed-size types never allocate; odeint with a
 // std::array state keeps its stage buffers on the stack — this test pins both.
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include <gtest/gtest.h>
 
 #include "dynamics/rigid_body.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.hpp"
 
 namespace magsim {
 namespace {
@@ -30,9 +17,9 @@ TEST(dynamics_rigid_body_allocation, StepDoesNotAllocate) {
   RigidBodyState s;
   s.w_BI_B_rad_s = Eigen::Vector3d(0.01, -0.02, 0.03);
   s.wheel_momentum_Nms = 0.1;
-  const long before = g_allocations.load();
+  const long before = testing::Allocations();
   for (int k = 0; k < 1000; ++k) s = plant.Step(s, Eigen::Vector3d(1e-5, 0.0, -1e-5), 1e-4, 0.1);
-  const long after = g_allocations.load();
+  const long after = testing::Allocations();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(s.w_BI_B_rad_s.allFinite());
 }

@@ -1,9 +1,6 @@
 // Field evaluation must not touch the heap (issue 2: "no heap allocation inside an evaluation").
 // Truth source: a counting replacement of the global operator new (this test is its own executable,
 // so the replacement affects nothing else).
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,17 +8,7 @@
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/model_catalog.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.hpp"
 
 namespace magsim {
 namespace {
@@ -31,12 +18,12 @@ TEST(FieldAllocation, SingleAndBatchEvaluationDoNotAllocate) {
   field.SetDecimalYear(2025.0);
   std::vector<Eigen::Vector3d> points, fields(1000);
   for (int i = 0; i < 1000; ++i) points.emplace_back(6.9e6 * std::cos(0.01 * i), 1e5 * i, 6.9e6 * std::sin(0.01 * i));
-  const long before = g_allocations.load();
+  const long before = testing::Allocations();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& p : points) sum += field.FieldEcef(p);
   field.FieldEcefBatch(points, fields);
   field.SetDecimalYear(2025.0);  // same year: no re-interpolation, no allocation
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(testing::Allocations() - before, 0);
   EXPECT_TRUE(sum.allFinite());
 }
 
