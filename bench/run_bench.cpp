@@ -35,3 +35,4 @@ void BM_PaperManeuver(benchmark::State& state) {
 BENCHMARK(BM_PaperManeuver)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
+

@@ -1,13 +1,20 @@
 #include "run_outputs.hpp"
 
+#include <charconv>
 #include <cmath>
 
 #include "fieldmodels/constants.hpp"
 #include "sim/json_writer.hpp"
-#include "sim/number_format.hpp"
 
 namespace magsim {
 namespace {
+
+// Shortest text that reads back as the same double (std::to_chars), appended without a temporary.
+void AppendShortest(std::string& out, double v) {
+  char buf[32];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, ec == std::errc() ? ptr : buf);
+}
 
 const LoopMetrics* FindLoop(const RunSummary& s, const std::string& name) {
   for (const auto& L : s.loops) {
@@ -62,7 +69,7 @@ void LoopCsvWriter::Write(const LoopSample& s) {
   for (double v : values) {
     if (!first) buffer_ += ',';
     first = false;
-    AppendNumber9(buffer_, v);
+    AppendShortest(buffer_, v);
   }
   buffer_ += '\n';
   if (buffer_.size() > (1 << 16)) Flush();
