@@ -7,7 +7,6 @@ add_library(magsim_sim
   field_source.cpp
   closed_loop.cpp
   run_outputs.cpp
-  number_format.cpp
   async_loop_logs.cpp
   run_command.cpp
 )
