@@ -15,3 +15,7 @@ target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsi
 
 add_executable(magsim main.cpp)
 target_link_libraries(magsim PRIVATE magsim_sim)
+
+add_subdirectory(studies)
+target_link_libraries(magsim_sim PUBLIC magsim_orbit_sampling)  # field --recommend-degree
+target_link_libraries(magsim PRIVATE magsim_studies)

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "fieldmodels/constants.hpp"
@@ -13,6 +14,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "fieldmodels/model_catalog.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/studies/truncation_error.hpp"
 
 namespace magsim {
 namespace {
@@ -147,8 +149,43 @@ void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::
   }
 }
 
+int RunRecommendDegree(const RecommendDegreeOptions& o, std::ostream& out) {
+  auto check = [](bool ok, const std::string& flag, double value, const std::string& rule) {
+    if (!ok) throw InputError(flag + " " + FormatDouble(value) + ": " + rule);
+  };
+  check(std::isfinite(o.max_error_nT) && o.max_error_nT > 0.0, "--max-error-nT", o.max_error_nT, "must be > 0");
+  check(std::isfinite(o.altitude_km) && o.altitude_km >= 0.0 && o.altitude_km <= 40000.0, "--altitude-km",
+        o.altitude_km, "must be within [0, 40000]");
+  check(o.inclination_deg >= 0.0 && o.inclination_deg <= 180.0, "--inclination-deg", o.inclination_deg,
+        "must be within [0, 180]");
+  check(std::isfinite(o.raan_deg), "--raan-deg", o.raan_deg, "must be finite");
+  check(o.orbits > 0.0 && o.orbits <= 1000.0, "--orbits", o.orbits, "must be within (0, 1000]");
+  check(o.step_s > 0.0 && o.step_s <= 3600.0, "--step-s", o.step_s, "must be within (0, 3600]");
+  const UtcTime epoch = ParseUtcIso8601(o.epoch, "--epoch");
+  const ModelSet models(LoadModel(o.model, o.data_dir), DecimalYear(epoch));
+  const OrbitTrackSpec spec{o.altitude_km * 1000.0, o.inclination_deg * kDegToRad, o.raan_deg * kDegToRad, 0.0, epoch};
+  const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+  const OrbitTrack track =
+      SampleOrbitTrack(spec, UniformTimes(o.step_s, static_cast<std::size_t>(std::ceil(o.orbits * period_s / o.step_s))));
+  const int full = models.model().max_degree();
+  std::vector<int> degrees;
+  for (int n = 1; n <= full; ++n) degrees.push_back(n);
+  const std::vector<TruncationErrors> errors = TruncationErrorsAlongTrack(models, track, full, degrees);
+  const double budget_T = o.max_error_nT * kTeslaPerNanotesla;
+  out << "degree,max_vector_error_nT,max_intensity_error_nT,max_intensity_error_percent,meets_budget\n";
+  for (const TruncationErrors& e : errors) {
+    out << e.degree << ',' << FormatDouble(e.max_vector_error_T * kNanoteslaPerTesla) << ','
+        << FormatDouble(e.max_intensity_error_T * kNanoteslaPerTesla) << ','
+        << FormatDouble(e.max_intensity_error_percent) << ',' << (e.max_vector_error_T <= budget_T ? "yes" : "no")
+        << '\n';
+  }
+  return LowestDegreeWithin(errors, budget_T);  // ≥ 1: the full degree has zero error
+}
+
 void AddFieldSubcommand(CLI::App& app) {
   auto options = std::make_shared<FieldCommandOptions>();
+  auto recommend = std::make_shared<RecommendDegreeOptions>();
+  auto recommend_flag = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("field", "Evaluate a geomagnetic field model at the points of a CSV file");
   cmd->footer(
       "Input CSV (stdin by default) starts with the header\n"
@@ -171,7 +208,40 @@ void AddFieldSubcommand(CLI::App& app) {
   cmd->add_option("--output", options->output, "Output CSV file (default: stdout); written only if every row is valid");
   cmd->add_flag("--allow-outside-validity", options->allow_outside_validity,
                 "Extrapolate outside the model's validity window (with a warning) instead of failing");
-  cmd->callback([options] {
+  CLI::Option* rec = cmd->add_flag("--recommend-degree", *recommend_flag,
+                                   "Instead of evaluating points: print the truncation error of every degree along a "
+                                   "circular orbit and the lowest degree within --max-error-nT (stderr)");
+  rec->excludes(degree)->excludes("--kind")->excludes("--input")->excludes("--coords");
+  cmd->add_option("--max-error-nT", recommend->max_error_nT,
+                  "--recommend-degree: budget on max |B_N - B_full| along the orbit [nT]")
+      ->needs(rec);
+  cmd->add_option("--altitude-km", recommend->altitude_km, "--recommend-degree: circular orbit altitude [km] (500)")
+      ->needs(rec);
+  cmd->add_option("--inclination-deg", recommend->inclination_deg, "--recommend-degree: inclination [deg] (60)")
+      ->needs(rec);
+  cmd->add_option("--raan-deg", recommend->raan_deg, "--recommend-degree: node at the epoch [deg] (0)")->needs(rec);
+  cmd->add_option("--epoch", recommend->epoch, "--recommend-degree: UTC ISO-8601 start (2025-01-01T00:00:00Z)")
+      ->needs(rec);
+  cmd->add_option("--orbits", recommend->orbits, "--recommend-degree: orbits sampled (15, about one day)")->needs(rec);
+  cmd->add_option("--step-s", recommend->step_s, "--recommend-degree: sample step [s] (10)")->needs(rec);
+  cmd->callback([options, recommend, recommend_flag] {
+    if (*recommend_flag) {
+      recommend->model = options->model;
+      recommend->data_dir = options->data_dir;
+      if (recommend->max_error_nT == 0.0) throw InputError("--recommend-degree needs --max-error-nT X (X > 0)");
+      std::ostringstream table;
+      const int degree = RunRecommendDegree(*recommend, table);
+      if (options->output == "-") {
+        std::cout << table.str();
+      } else {
+        AtomicOutputFile out(options->output);
+        out.stream() << table.str();
+        out.Commit();
+      }
+      std::cerr << "recommended degree: " << degree << " (lowest with max |B_N - B_full| <= "
+                << FormatDouble(recommend->max_error_nT) << " nT)\n";
+      return;
+    }
     std::ifstream file;
     std::istream* in = &std::cin;
     std::string input_name = "<stdin>";

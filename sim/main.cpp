@@ -8,6 +8,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/field_command.hpp"
 #include "sim/run_command.hpp"
+#include "sim/studies/study_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"magsim — closed-loop magnetic attitude-control simulator for LEO spacecraft"};
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "magsim 0.1.0");
   magsim::AddFieldSubcommand(app);
   magsim::AddRunSubcommand(app);
+  magsim::AddStudySubcommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,267 @@
+#!/usr/bin/python3
+"""Draws the PNG figures of one `magsim study` output directory (CSV + summary.json).
+
+Usage: scripts/plot_study.py results/<study> [more directories]
+Needs Debian's python3-matplotlib; uses the Agg backend (no display). Figures are written beside
+the CSV files and named after the paper figures they correspond to.
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+MODELS = ["simplified_dipole", "centered_dipole", "dipole", "quadrupole", "octupole", "sedecimupole", "reference"]
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [r[k] for r in rows] for k in rows[0]} if rows else {}
+
+
+def floats(values):
+    return [float(v) for v in values]
+
+
+def save(fig, directory, name):
+    path = os.path.join(directory, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print("wrote", path)
+
+
+def table2(d, s):
+    t = read_csv(os.path.join(d, "table2.csv"))
+    labels, values = [], {}
+    for i, model in enumerate(t["model"]):
+        key = f'{t["site"][i]}\n{float(t["altitude_km"][i]):g} km'
+        if key not in labels:
+            labels.append(key)
+        values.setdefault(model, []).append(float(t["total_diff_nT"][i]))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    width = 0.8 / len(values)
+    for k, (model, v) in enumerate(values.items()):
+        ax.bar([i + k * width for i in range(len(labels))], v, width, label=model)
+    ax.set_xticks([i + 0.4 - width / 2 for i in range(len(labels))], labels)
+    ax.set_ylabel("|B| − |B| of WMM2010 [nT]")
+    ax.set_title("Table 2: reference models vs WMM2010 at 2014.0")
+    ax.legend()
+    save(fig, d, "table2_total_difference.png")
+
+
+def models_along_orbit(d, s):
+    for orbit in s["results"]["orbits"]:
+        t = read_csv(os.path.join(d, orbit["file"]))
+        inc = orbit["inclination_deg"]
+        time_min = [x / 60 for x in floats(t["time_s"])]
+        fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+        for ax, comp, label in zip(axes, ["_Bx_O_nT", "_By_O_nT", "_Bz_O_nT", "_total_nT"], ["x_O", "y_O", "z_O", "|B|"]):
+            for m in MODELS:
+                ax.plot(time_min, floats(t[m + comp]), label=m, lw=1.0 if m != "reference" else 2.0)
+            ax.set_ylabel(f"B {label} [nT]")
+        axes[0].legend(fontsize=7, ncol=4)
+        axes[0].set_title(f"Figs. 2-3: field in the orbital frame, 500 km, i = {inc:g}°")
+        axes[-1].set_xlabel("time from the ascending node [min]")
+        save(fig, d, f"fig2_3_components_i{inc:g}.png")
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for m in MODELS[:-1]:
+            ax.plot(time_min, floats(t[m + "_error_percent"]), label=m)
+        ax.set_xlabel("time from the ascending node [min]")
+        ax.set_ylabel("relative intensity error [%]")
+        ax.set_title(f"Fig. 5: intensity error vs reference, i = {inc:g}°")
+        ax.legend(fontsize=7)
+        save(fig, d, f"fig5_error_i{inc:g}.png")
+
+
+def inclination_sweep(d, s):
+    t = read_csv(os.path.join(d, "inclination_sweep.csv"))
+    inc = floats(t["inclination_deg"])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for ax, stat in zip(axes, ["mean", "max"]):
+        for m in MODELS[:-1]:
+            ax.plot(inc, floats(t[f"{m}_{stat}_error_percent"]), marker="o", ms=3, label=m)
+        ax.set_xlabel("inclination [deg]")
+        ax.set_ylabel(f"{stat} relative intensity error [%]")
+        ax.set_xticks(range(0, 181, 30))
+    axes[0].set_title("Fig. 7: mean error over 30 orbits, 500 km")
+    axes[1].set_title("Table 3 (max column), 0-180°")
+    axes[0].legend(fontsize=7)
+    save(fig, d, "fig7_inclination_sweep.png")
+
+
+def altitude_sweep(d, s):
+    t = read_csv(os.path.join(d, "altitude_sweep.csv"))
+    h = floats(t["altitude_km"])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for m in MODELS:
+        axes[0].plot(h, floats(t[m + "_mean_total_nT"]), label=m)
+    for m in MODELS[:-1]:
+        axes[1].plot(h, floats(t[m + "_mean_error_percent"]), label=m)
+    axes[0].set_ylabel("orbit-mean intensity [nT]")
+    axes[1].set_ylabel("orbit-mean relative intensity error [%]")
+    axes[0].set_title(f"Fig. 8: intensity vs altitude, i = {s['results']['inclination_deg']:g}°")
+    axes[1].set_title("Fig. 9: error vs altitude")
+    for ax in axes:
+        ax.set_xlabel("altitude [km]")
+        ax.legend(fontsize=7)
+    save(fig, d, "fig8_9_altitude_sweep.png")
+
+
+def altitude_inclination(d, s):
+    figure = {0.2: "fig10", 0.4: "fig11", 0.8: "fig12"}
+    for snap in s["results"]["snapshots"]:
+        t = read_csv(os.path.join(d, snap["file"]))
+        h, i = floats(t["altitude_km"]), floats(t["inclination_deg"])
+        hs, is_ = sorted(set(h)), sorted(set(i))
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+        for ax, col, label in zip(axes, ["reference_total_nT", "simplified_dipole_error_percent"],
+                                  ["reference |B| [nT]", "simplified dipole error [%]"]):
+            grid = [[0.0] * len(is_) for _ in hs]
+            for hv, iv, v in zip(h, i, floats(t[col])):
+                grid[hs.index(hv)][is_.index(iv)] = v
+            im = ax.pcolormesh(is_, hs, grid, shading="nearest", cmap="viridis")
+            fig.colorbar(im, ax=ax, label=label)
+            ax.set_xlabel("inclination [deg]")
+            ax.set_ylabel("altitude [km]")
+        f = snap["period_fraction"]
+        axes[0].set_title(f"{figure.get(f, 'grid')}: reference intensity at {f:g} T")
+        axes[1].set_title(f"simplified-dipole error at {f:g} T")
+        save(fig, d, f"{figure.get(f, 'grid_f' + str(f))}_altitude_inclination.png")
+
+
+def linear_vs_nonlinear(d, s):
+    t = read_csv(os.path.join(d, "error_index.csv"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for ax, form in zip(axes, ["standard", "paper_printed"]):
+        rows = [k for k, f in enumerate(t["form"]) if f == form]
+        a = [float(t["angle_deg"][k]) for k in rows]
+        for axis in ["roll", "pitch", "yaw", "total"]:
+            ax.semilogy(a, [max(float(t[f"{axis}_mean_percent"][k]), 1e-4) for k in rows], marker="o", ms=3, label=axis)
+        ax.set_xlabel("roll = pitch = yaw [deg]")
+        ax.set_ylabel("mean error index, Eq. 23 [%]")
+        ax.set_title(f"Fig. 14: {form.replace('_', ' ')} R_BO")
+        ax.legend()
+    save(fig, d, "fig14_error_index.png")
+    tr = read_csv(os.path.join(d, "intensity_trace.csv"))
+    fig, ax = plt.subplots(figsize=(8, 4))
+    u = floats(tr["arg_latitude_deg"])
+    ax.plot(u, floats(tr["total_NL_nT"]), lw=2, label="exact R_BO (any angle)")
+    for k in tr:
+        if k.startswith("total_L_"):
+            ax.plot(u, floats(tr[k]), label="linearized, " + k[8:-3].replace("deg", "°"))
+    ax.set_xlabel("argument of latitude [deg]")
+    ax.set_ylabel("|B| in the body frame [nT]")
+    ax.set_title("Fig. 13: intensity with the exact and the linearized rotation")
+    ax.legend(fontsize=8)
+    save(fig, d, "fig13_intensity_divergence.png")
+
+
+def maneuver(d, s):
+    t = read_csv(os.path.join(d, "responses.csv"))
+    time = floats(t["time_s"])
+    loops = [l["name"] for l in s["results"]["loops"]]
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
+    for name in loops:
+        axes[0][0].plot(time, floats(t[name + "_roll_deg"]), label=name)
+        axes[0][1].plot(time, floats(t[name + "_yaw_deg"]), label=name)
+        axes[1][0].plot(time, floats(t[name + "_effort_roll_Nms"]), label=name)
+        axes[1][1].plot(time, floats(t[name + "_effort_yaw_Nms"]), label=name)
+    p = s["results"]["penalty_percent"]
+    axes[0][0].set_ylabel("roll [deg]")
+    axes[0][1].set_ylabel("yaw [deg]")
+    axes[1][0].set_ylabel("∫|τ_x| dt [N·m·s]")
+    axes[1][1].set_ylabel("∫|τ_z| dt [N·m·s]")
+    axes[0][0].set_title("Fig. 15: roll response")
+    axes[0][1].set_title("Fig. 15: yaw response")
+    axes[1][0].set_title(f"Fig. 16: roll effort (dipole penalty {p['roll']:+.1f} %)")
+    axes[1][1].set_title(f"Fig. 16: yaw effort (dipole penalty {p['yaw']:+.1f} %)")
+    for ax in axes.flat:
+        ax.legend(fontsize=8)
+    for ax in axes[1]:
+        ax.set_xlabel("time [s]")
+    save(fig, d, "fig15_16_maneuver.png")
+
+
+def truncation(d, s):
+    for name in os.listdir(d):
+        if not (name.endswith(".csv") and "_step" in name):
+            continue
+        t = read_csv(os.path.join(d, name))
+        step = float(name.split("_step")[1][:-5])
+        k = [x / step for x in floats(t["time_s"])]
+        degrees = sorted({int(c[3:].split("_")[0]) for c in t if c.startswith("deg")}, reverse=True)
+        fig, axes = plt.subplots(len(degrees) + 1, 1, figsize=(8, 2.2 * (len(degrees) + 1)), sharex=True)
+        for c in ["Bx_I_nT", "By_I_nT", "Bz_I_nT", "total_nT"]:
+            axes[0].plot(k, floats(t[c]), label=c.replace("_nT", ""))
+        axes[0].set_ylabel("B [nT]")
+        axes[0].set_title(f"{name[:-4]}: degree-12 field in I (their Fig. 2) and B_12 − B_N (Figs. 3-6)")
+        axes[0].legend(fontsize=7, ncol=4)
+        for ax, n in zip(axes[1:], degrees):
+            for c in ["dBx", "dBy", "dBz"]:
+                ax.plot(k, floats(t[f"deg{n}_{c}_I_nT"]), label=c)
+            ax.set_ylabel(f"12 − {n} [nT]")
+            ax.legend(fontsize=7, ncol=3)
+        axes[-1].set_xlabel(f"sample ({step:g} s steps)")
+        save(fig, d, name[:-4] + ".png")
+    st = read_csv(os.path.join(d, "truncation_stats.csv"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for case in sorted(set(st["case"])):
+        rows = [i for i, c in enumerate(st["case"]) if c == case and st["step_s"][i] == st["step_s"][0]]
+        deg = [int(st["degree"][i]) for i in rows]
+        for comp, ls in zip(["x", "y", "z"], ["-", "--", ":"]):
+            axes[0].semilogy(deg, [float(st[f"std_dB{comp}_I_nT"][i]) for i in rows], ls, marker="o", label=f"{case} {comp}")
+        axes[1].semilogy(deg, [float(st["max_amplitude_error_percent"][i]) for i in rows], marker="o", label=case)
+    axes[0].set_ylabel("std of B_12 − B_N per component [nT]")
+    axes[0].set_title("their Fig. 7: standard deviation vs degree")
+    axes[1].set_ylabel("max amplitude error [%]")
+    axes[1].set_title("their Fig. 8: max | |B_12| − |B_N| | / |B_12|")
+    for ax in axes:
+        ax.set_xlabel("degree N")
+        ax.legend(fontsize=7)
+    save(fig, d, "truncation_std_and_amplitude.png")
+
+
+def degree_cost(d, s):
+    t = read_csv(os.path.join(d, "degree_cost.csv"))
+    deg = floats(t["degree"])
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.semilogy(deg[:-1], floats(t["mean_intensity_error_percent"])[:-1], marker="o", label="mean intensity error")
+    ax.semilogy(deg[:-1], floats(t["max_intensity_error_percent"])[:-1], marker="s", label="max intensity error")
+    ax.set_xlabel("degree N")
+    ax.set_ylabel("error vs full IGRF-14 [%]")
+    ax2 = ax.twinx()
+    ax2.plot(deg, floats(t["single_ns_per_eval"]), "k--", label="ns / evaluation (single point)")
+    ax2.plot(deg, floats(t["batch_ns_per_eval"]), "k:", label="ns / evaluation (batch)")
+    ax2.set_ylabel("ns per evaluation")
+    ax.set_title("Accuracy vs cost, 500 km, 60°")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="center right")
+    save(fig, d, "degree_cost.png")
+
+
+PLOTS = {f.__name__: f for f in [table2, models_along_orbit, inclination_sweep, altitude_sweep, altitude_inclination,
+                                 linear_vs_nonlinear, maneuver, truncation, degree_cost]}
+PLOTS["table2_verification"] = table2
+
+
+def main(argv):
+    if len(argv) < 2:
+        sys.exit(__doc__)
+    for d in argv[1:]:
+        path = os.path.join(d, "summary.json")
+        if not os.path.isfile(path):
+            sys.exit(f"plot_study.py: {path}: no summary.json (run `magsim study` first)")
+        with open(path) as f:
+            summary = json.load(f)
+        PLOTS[summary["study"]](d, summary)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

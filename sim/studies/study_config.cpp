@@ -1,0 +1,69 @@
+#include "study_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fieldmodels/input_error.hpp"
+#include "fieldmodels/model_catalog.hpp"
+#include "sim/atomic_file.hpp"
+
+namespace magsim {
+
+StudyFieldConfig ReadStudyField(YamlReader& r, const std::string& default_model, const std::string& default_epoch) {
+  StudyFieldConfig c;
+  c.model_name = r.String("model", default_model);
+  c.epoch_text = r.String("epoch", default_epoch);
+  const std::string data_dir = r.String("data_dir", "");
+  try {
+    c.epoch = ParseUtcIso8601(c.epoch_text, "epoch");
+  } catch (const InputError&) {
+    r.Fail("epoch", "expected a UTC ISO-8601 time such as 2016-01-01T00:00:00Z");
+  }
+  std::shared_ptr<const CoefficientModel> file;
+  try {
+    file = LoadModel(c.model_name, data_dir);
+  } catch (const InputError& e) {
+    r.Fail("model", e.what());
+  }
+  try {
+    c.models = std::make_shared<const ModelSet>(file, DecimalYear(c.epoch));
+  } catch (const InputError& e) {
+    r.Fail("epoch", e.what());
+  }
+  return c;
+}
+
+std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from, double to, double step,
+                              double lower, double upper, std::size_t max_count) {
+  YamlReader s = r.Section(key);
+  from = s.Number("from", from);
+  to = s.Number("to", to);
+  step = s.Number("step", step);
+  s.RejectUnknownKeys();
+  const std::string bounds = "[" + FormatDouble(lower) + ", " + FormatDouble(upper) + "]";
+  s.Require(std::isfinite(from) && from >= lower && from <= upper, "from", "must be within " + bounds);
+  s.Require(std::isfinite(to) && to >= from && to <= upper, "to", "must be within [from, " + FormatDouble(upper) + "]");
+  s.Require(std::isfinite(step) && step > 0.0, "step", "must be > 0");
+  const double steps = std::round((to - from) / step);
+  s.Require(std::fabs(steps * step - (to - from)) <= 1e-9 * std::max(1.0, std::fabs(to)), "step",
+            "to − from must be a whole number of steps");
+  s.Require(steps + 1 <= static_cast<double>(max_count), "step", "gives more than " + std::to_string(max_count) + " values");
+  std::vector<double> values;
+  for (long long k = 0; k <= static_cast<long long>(steps); ++k) values.push_back(from + static_cast<double>(k) * step);
+  return values;
+}
+
+double ReadBounded(YamlReader& r, const std::string& key, double fallback, double lower, double upper) {
+  const double v = r.Number(key, fallback);
+  r.Require(std::isfinite(v) && v >= lower && v <= upper, key,
+            "must be within [" + FormatDouble(lower) + ", " + FormatDouble(upper) + "]");
+  return v;
+}
+
+int ReadBoundedInteger(YamlReader& r, const std::string& key, int fallback, int lower, int upper) {
+  const int v = r.Integer(key, fallback);
+  r.Require(v >= lower && v <= upper, key, "must be an integer within [" + std::to_string(lower) + ", " + std::to_string(upper) + "]");
+  return v;
+}
+
+}  // namespace magsim

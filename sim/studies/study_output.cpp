@@ -1,0 +1,68 @@
+#include "study_output.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "fieldmodels/input_error.hpp"
+#include "sim/atomic_file.hpp"
+
+namespace magsim {
+namespace fs = std::filesystem;
+
+CsvCell::CsvCell(double value) : text(FormatDouble(value)) {}
+CsvCell::CsvCell(int value) : text(std::to_string(value)) {}
+CsvCell::CsvCell(const char* t) : text(t) {}
+CsvCell::CsvCell(const std::string& t) : text(t) {}
+
+CsvTable::CsvTable(std::string file_name, std::vector<std::string> columns)
+    : file_name_(std::move(file_name)), columns_(columns.size()) {
+  for (std::size_t i = 0; i < columns.size(); ++i) text_ += (i ? "," : "") + columns[i];
+  text_ += '\n';
+}
+
+void CsvTable::AddRow(const std::vector<CsvCell>& cells) {
+  if (cells.size() != columns_) {
+    std::fprintf(stderr, "magsim: %s: row of %zu cells for %zu columns\n", file_name_.c_str(), cells.size(), columns_);
+    std::abort();
+  }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) text_ += ',';
+    text_ += cells[i].text;
+  }
+  text_ += '\n';
+  ++rows_;
+}
+
+StudyOutput::StudyOutput() : summary_writer_(summary_text_) {}
+
+CsvTable& StudyOutput::Table(const std::string& file_name, const std::vector<std::string>& columns) {
+  tables_.push_back(std::make_unique<CsvTable>(file_name, columns));
+  return *tables_.back();
+}
+
+std::vector<std::string> StudyOutput::FileNames() const {
+  std::vector<std::string> names;
+  for (const auto& t : tables_) names.push_back(t->file_name());
+  names.push_back("summary.json");
+  return names;
+}
+
+void StudyOutput::Commit(const std::string& directory) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec || !fs::is_directory(directory)) {
+    throw InputError("--output " + directory + ": cannot create the output directory (" + ec.message() + ")");
+  }
+  // Open every temporary first so that a write error leaves none of the targets replaced.
+  std::vector<std::unique_ptr<AtomicOutputFile>> files;
+  for (const auto& t : tables_) {
+    files.push_back(std::make_unique<AtomicOutputFile>((fs::path(directory) / t->file_name()).string()));
+    files.back()->stream() << t->text();
+  }
+  files.push_back(std::make_unique<AtomicOutputFile>((fs::path(directory) / "summary.json").string()));
+  files.back()->stream() << summary_text_.str();
+  for (auto& f : files) f->Commit();
+}
+
+}  // namespace magsim

@@ -1,0 +1,59 @@
+#pragma once
+/// The files of one `magsim study` run: CSV tables (a header with units, then rows) and summary.json.
+/// Everything is kept in memory until Commit, which creates the directory and writes each file
+/// through AtomicOutputFile, so a failing study (bad configuration, model outside its validity) leaves
+/// no output at all, and a crash leaves no half-written file.
+#include <initializer_list>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/json_writer.hpp"
+
+namespace magsim {
+
+/// One CSV cell: numbers at full precision (FormatDouble), text as given (no commas allowed).
+struct CsvCell {
+  CsvCell(double value);             // NOLINT(google-explicit-constructor): rows read like lists
+  CsvCell(int value);                // NOLINT
+  CsvCell(const char* text);         // NOLINT
+  CsvCell(const std::string& text);  // NOLINT
+  std::string text;
+};
+
+class CsvTable {
+ public:
+  CsvTable(std::string file_name, std::vector<std::string> columns);
+  /// Aborts (internal invariant) when the row length differs from the header's.
+  void AddRow(const std::vector<CsvCell>& cells);
+  const std::string& file_name() const { return file_name_; }
+  const std::string& text() const { return text_; }
+  std::size_t rows() const { return rows_; }
+
+ private:
+  std::string file_name_;
+  std::size_t columns_;
+  std::size_t rows_{0};
+  std::string text_;
+};
+
+class StudyOutput {
+ public:
+  StudyOutput();
+  /// A new table written as `<directory>/<file_name>`; the reference stays valid until Commit.
+  CsvTable& Table(const std::string& file_name, const std::vector<std::string>& columns);
+  /// The summary document (the caller opens and closes its top-level object).
+  JsonWriter& summary() { return summary_writer_; }
+  /// File names that Commit will write, tables first, then summary.json.
+  std::vector<std::string> FileNames() const;
+  /// Creates `directory` and writes every file; throws InputError if it cannot.
+  void Commit(const std::string& directory);
+
+ private:
+  std::vector<std::unique_ptr<CsvTable>> tables_;
+  std::ostringstream summary_text_;
+  JsonWriter summary_writer_;
+};
+
+}  // namespace magsim
