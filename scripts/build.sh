@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Configures (Release by default) and builds magsim into build/ (override with MAGSIM_BUILD_DIR).
-# Extra arguments go to CMake, e.g. scripts/build.sh -DMAGSIM_NATIVE=ON
+# The MPI Monte Carlo driver is on (OpenMPI from scripts/packages.txt); extra arguments go to CMake
+# and come last, e.g. scripts/build.sh -DMAGSIM_NATIVE=ON or -DMAGSIM_WITH_MPI=OFF
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MAGSIM_BUILD_DIR:-$root/build}
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" "$@"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" -DMAGSIM_WITH_MPI=ON "$@"
 cmake --build "$build" -j"$(nproc)"

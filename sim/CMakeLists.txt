@@ -19,3 +19,5 @@ target_link_libraries(magsim PRIVATE magsim_sim)
 add_subdirectory(studies)
 target_link_libraries(magsim_sim PUBLIC magsim_orbit_sampling)  # field --recommend-degree
 target_link_libraries(magsim PRIVATE magsim_studies)
+add_subdirectory(montecarlo)
+target_link_libraries(magsim PRIVATE magsim_montecarlo)

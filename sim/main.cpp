@@ -7,6 +7,7 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/field_command.hpp"
+#include "sim/montecarlo/mc_command.hpp"
 #include "sim/run_command.hpp"
 #include "sim/studies/study_command.hpp"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "magsim 0.1.0");
   magsim::AddFieldSubcommand(app);
   magsim::AddRunSubcommand(app);
+  magsim::AddMonteCarloSubcommand(app);
   magsim::AddStudySubcommand(app);
   try {
     app.parse(argc, argv);

@@ -3,4 +3,10 @@ magsim_add_test(field_cli_test field_cli_test.cpp LIBS magsim_fieldmodels)
 add_dependencies(field_cli_test magsim)  # runs the built binary
 magsim_add_test(scenario_config_test scenario_config_test.cpp LIBS magsim_sim)
 magsim_add_test(closed_loop_test closed_loop_test.cpp LIBS magsim_sim)
+magsim_add_test(montecarlo_test montecarlo_test.cpp LIBS magsim_montecarlo)
+add_dependencies(montecarlo_test magsim)  # one case runs the built binary
 magsim_add_test(studies_test studies_test.cpp LIBS magsim_studies)
+if(MAGSIM_WITH_MPI)  # the 2-rank campaign equals the single-process one (mpirun from OpenMPI)
+  add_test(NAME montecarlo_mpi_two_ranks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mc_mpi_test.sh $<TARGET_FILE:magsim>
+           ${MPIEXEC_EXECUTABLE} ${MAGSIM_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mc_mpi_test)
+endif()

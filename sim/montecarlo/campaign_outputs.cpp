@@ -1,0 +1,247 @@
+#include "campaign_outputs.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <yaml-cpp/yaml.h>
+
+#include "fieldmodels/input_error.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/json_writer.hpp"
+#include "sim/montecarlo/run_row.hpp"
+#include "sim/montecarlo/statistics.hpp"
+
+namespace magsim::mc {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kHistogramBins = 40;
+const std::vector<std::string> kPenalties = {"penalty_roll_pct", "penalty_yaw_pct", "penalty_roll_yaw_pct",
+                                             "penalty_dipole_effort_pct", "penalty_dipole_energy_pct"};
+constexpr const char* kPenaltyCriterion =
+    "runs whose dipole and igrf loops both ended with status ok (finite states); other runs are excluded and "
+    "counted by their status";
+constexpr const char* kFailureCriterion =
+    "dipole loop not converged: its status is not ok, or some final |commanded - actual| angle exceeds "
+    "metrics.convergence_tolerance_deg; over the runs that simulated (status ok or non_finite); runs whose "
+    "scenario threw (status error) are counted separately";
+
+// The parsed rows, addressed by column name.
+class Table {
+ public:
+  Table(const std::string& header, const std::map<long long, std::string>& rows) : names_(SplitCsvLine(header)) {
+    for (const auto& [index, row] : rows) rows_.push_back(SplitCsvLine(row));
+  }
+  bool HasColumn(const std::string& name) const { return Column(name) >= 0; }
+  const std::string& Get(std::size_t row, const std::string& name) const { return rows_[row][Column(name)]; }
+  std::size_t size() const { return rows_.size(); }
+
+ private:
+  int Column(const std::string& name) const {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      if (names_[i] == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
+  std::vector<std::string> names_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+struct RowClass {
+  bool penalty_ok;     // dipole and igrf loops both status ok
+  bool converged;      // ... and both converged
+  bool simulated;      // the scenario ran (not status error)
+  bool dipole_failed;  // simulated and the dipole loop did not converge
+  bool igrf_failed;    // the same for the igrf loop: separates model error from allocation limits
+};
+
+RowClass Classify(const Table& t, std::size_t r) {
+  const bool has = t.HasColumn("dipole_status") && t.HasColumn("igrf_status");
+  RowClass c{};
+  c.simulated = t.Get(r, "status") != "error";
+  c.penalty_ok = has && t.Get(r, "dipole_status") == "ok" && t.Get(r, "igrf_status") == "ok";
+  c.converged = c.penalty_ok && t.Get(r, "dipole_converged") == "1" && t.Get(r, "igrf_converged") == "1";
+  const auto failed = [&](const std::string& loop) {
+    return c.simulated && t.HasColumn(loop + "_status") &&
+           (t.Get(r, loop + "_status") != "ok" || t.Get(r, loop + "_converged") != "1");
+  };
+  c.dipole_failed = failed("dipole");
+  c.igrf_failed = failed("igrf");
+  return c;
+}
+
+std::vector<double> Values(const Table& t, const std::vector<std::size_t>& rows, const std::string& column) {
+  std::vector<double> v;
+  for (std::size_t r : rows) {
+    const double x = std::strtod(t.Get(r, column).c_str(), nullptr);
+    if (!t.Get(r, column).empty() && std::isfinite(x)) v.push_back(x);
+  }
+  return v;
+}
+
+void WriteDistribution(JsonWriter& j, const std::string& key, const Distribution& d) {
+  j.BeginObject(key)
+      .Integer("count", d.count)
+      .Number("mean", d.mean)
+      .Number("std", d.std_dev)
+      .Number("min", d.min)
+      .Number("p5", d.p5)
+      .Number("p25", d.p25)
+      .Number("median", d.median)
+      .Number("p75", d.p75)
+      .Number("p95", d.p95)
+      .Number("max", d.max)
+      .EndObject();
+}
+
+void WritePenalties(JsonWriter& j, const Table& t, const std::vector<std::size_t>& rows) {
+  for (const auto& p : kPenalties) WriteDistribution(j, p, Describe(Values(t, rows, p)));
+}
+
+}  // namespace
+
+CampaignInfo InfoOf(const CampaignSpec& spec) {
+  return {spec.config_path, spec.base_path, spec.fingerprint, spec.runs, spec.seed, spec.GroupColumns()};
+}
+
+void WriteCampaignOutputs(const CampaignInfo& info, const std::string& header,
+                          const std::map<long long, std::string>& rows, const std::string& directory) {
+  const Table t(header, rows);
+  const bool has_penalties = t.HasColumn("dipole_status") && t.HasColumn("igrf_status");
+
+  AtomicOutputFile csv((fs::path(directory) / "runs.csv").string());
+  csv.stream() << header << '\n';
+  for (const auto& [index, row] : rows) csv.stream() << row << '\n';
+
+  std::vector<std::size_t> all, penalty_rows, converged_rows;
+  std::map<std::string, long long> status_counts, excluded;
+  long long simulated = 0, dipole_failed = 0, igrf_failed = 0;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const RowClass c = Classify(t, r);
+    all.push_back(r);
+    ++status_counts[t.Get(r, "status")];
+    if (c.penalty_ok) penalty_rows.push_back(r);
+    else ++excluded[t.Get(r, "status")];
+    if (c.converged) converged_rows.push_back(r);
+    simulated += c.simulated;
+    dipole_failed += c.dipole_failed;
+    igrf_failed += c.igrf_failed;
+  }
+
+  AtomicOutputFile json((fs::path(directory) / "summary.json").string());
+  JsonWriter j(json.stream());
+  j.BeginObject();
+  j.BeginObject("campaign")
+      .String("config", info.config_path)
+      .String("base", info.base_path)
+      .String("fingerprint", info.fingerprint)
+      .Integer("runs", info.runs)
+      .Integer("seed", static_cast<long long>(info.seed));
+  j.BeginArray("group_columns");
+  for (const auto& g : info.group_columns) j.String("", g);
+  j.EndArray().EndObject();
+  j.Integer("rows", static_cast<long long>(t.size())).Bool("complete", static_cast<long long>(t.size()) == info.runs);
+  j.BeginObject("status_counts");
+  for (const auto& [status, n] : status_counts) j.Integer(status, n);
+  j.EndObject();
+  j.BeginObject("dipole_not_converged")
+      .String("criterion", kFailureCriterion)
+      .Integer("simulated_runs", simulated)
+      .Integer("failed", dipole_failed)
+      .Number("fraction", simulated > 0 ? static_cast<double>(dipole_failed) / static_cast<double>(simulated) : NAN)
+      .Integer("error_runs", static_cast<long long>(t.size()) - simulated)
+      .Integer("igrf_not_converged", igrf_failed)
+      .EndObject();
+  if (has_penalties) {
+    j.BeginObject("penalties").String("criterion", kPenaltyCriterion);
+    j.String("definition", "100 (E_dipole - E_igrf) / E_igrf per effort metric (applied torque impulse per axis, "
+                           "roll + yaw, rod dipole effort and energy)");
+    j.Integer("included", static_cast<long long>(penalty_rows.size()));
+    j.BeginObject("excluded_by_status");
+    for (const auto& [status, n] : excluded) j.Integer(status, n);
+    j.EndObject();
+    WritePenalties(j, t, penalty_rows);
+    j.EndObject();
+    j.BeginObject("penalties_converged")
+        .String("criterion", "as penalties, and both the dipole and igrf loops converged")
+        .Integer("included", static_cast<long long>(converged_rows.size()));
+    WritePenalties(j, t, converged_rows);
+    j.EndObject();
+  }
+  j.BeginObject("groups");
+  for (const auto& column : info.group_columns) {
+    std::vector<std::string> labels;  // in order of first appearance by run index
+    std::map<std::string, std::vector<std::size_t>> members;
+    for (std::size_t r = 0; r < t.size(); ++r) {
+      const std::string& label = t.Get(r, column);
+      if (!members.contains(label)) labels.push_back(label);
+      members[label].push_back(r);
+    }
+    j.BeginObject(column);
+    for (const auto& label : labels) {
+      long long ran = 0, failed = 0, igrf = 0;
+      std::vector<std::size_t> ok_rows;
+      for (std::size_t r : members[label]) {
+        const RowClass c = Classify(t, r);
+        ran += c.simulated;
+        failed += c.dipole_failed;
+        igrf += c.igrf_failed;
+        if (c.penalty_ok) ok_rows.push_back(r);
+      }
+      j.BeginObject(label)
+          .Integer("runs", static_cast<long long>(members[label].size()))
+          .Integer("dipole_not_converged", failed)
+          .Number("dipole_not_converged_fraction", ran > 0 ? static_cast<double>(failed) / static_cast<double>(ran) : NAN)
+          .Integer("igrf_not_converged", igrf)
+          .Integer("penalty_included", static_cast<long long>(ok_rows.size()));
+      if (has_penalties) WritePenalties(j, t, ok_rows);
+      j.EndObject();
+    }
+    j.EndObject();
+  }
+  j.EndObject();
+  j.String("histogram", "histogram.csv");
+  j.EndObject();
+  j.End();
+
+  AtomicOutputFile hist((fs::path(directory) / "histogram.csv").string());
+  hist.stream() << "penalty,bin_low_pct,bin_high_pct,count\n";
+  if (has_penalties) {
+    for (const auto& p : kPenalties) {
+      const Histogram h = MakeHistogram(Values(t, penalty_rows, p), kHistogramBins);
+      if (h.counts.empty()) continue;
+      const double width = (h.high - h.low) / static_cast<double>(h.counts.size());
+      hist.stream() << p << ",-inf," << FormatDouble(h.low) << ',' << h.below << '\n';
+      for (std::size_t b = 0; b < h.counts.size(); ++b) {
+        const double lo = h.low + width * static_cast<double>(b);
+        const double hi = b + 1 == h.counts.size() ? h.high : h.low + width * static_cast<double>(b + 1);
+        hist.stream() << p << ',' << FormatDouble(lo) << ',' << FormatDouble(hi) << ',' << h.counts[b] << '\n';
+      }
+      hist.stream() << p << ',' << FormatDouble(h.high) << ",inf," << h.above << '\n';
+    }
+  }
+  csv.Commit();
+  hist.Commit();
+  json.Commit();
+}
+
+CampaignInfo ReadCampaignInfo(const std::string& directory) {
+  const std::string path = (fs::path(directory) / "summary.json").string();
+  CampaignInfo info;
+  try {
+    const YAML::Node root = YAML::LoadFile(path);  // JSON is YAML
+    const YAML::Node c = root["campaign"];
+    info.config_path = c["config"].as<std::string>();
+    info.base_path = c["base"].as<std::string>();
+    info.fingerprint = c["fingerprint"].as<std::string>();
+    info.runs = c["runs"].as<long long>();
+    info.seed = c["seed"].as<std::uint64_t>();
+    for (const auto& g : c["group_columns"]) info.group_columns.push_back(g.as<std::string>());
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": not the summary.json of a finished magsim mc campaign (" + e.msg + ")");
+  }
+  return info;
+}
+
+}  // namespace magsim::mc

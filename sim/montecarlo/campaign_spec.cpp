@@ -1,0 +1,377 @@
+#include "campaign_spec.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "fieldmodels/input_error.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/scenario_config.hpp"
+
+namespace magsim::mc {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Error context for one node of the mc file: "file:line:col: path = value: rule". The scenario's
+// YamlReader cannot read the mixed scalar/map lists of `choice`, hence this small local twin.
+struct Where {
+  const std::string& file;
+  std::string path;
+  YAML::Node node;     // undefined for an absent key
+  YAML::Mark mark;     // the node's position, or its parent's when it is absent
+
+  std::string Location() const {
+    if (mark.is_null() || mark.line < 0) return file;
+    return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  }
+  [[noreturn]] void Fail(const std::string& rule) const {
+    std::string value = node.IsScalar() ? node.Scalar() : node.IsDefined() && !node.IsNull() ? "(…)" : "(empty)";
+    throw InputError(Location() + ": " + path + " = " + value + ": " + rule);
+  }
+  // Const lookups: yaml-cpp's non-const operator[] would insert the key, or give a node that throws.
+  Where Child(const std::string& key) const {
+    const YAML::Node& self = node;
+    YAML::Node child = self.IsMap() ? self[key] : YAML::Node(YAML::NodeType::Undefined);
+    if (!child.IsDefined()) return {file, Join(key), YAML::Node(YAML::NodeType::Undefined), mark};
+    return {file, Join(key), child, child.Mark()};
+  }
+  Where Item(std::size_t i) const {
+    const YAML::Node& self = node;
+    const YAML::Node item = self[i];
+    return {file, path + "[" + std::to_string(i) + "]", item, item.Mark()};
+  }
+  bool Has(const std::string& key) const {
+    const Where c = Child(key);
+    return c.node.IsDefined() && !c.node.IsNull();
+  }
+  std::string Join(const std::string& key) const { return path.empty() ? key : path + "." + key; }
+
+  double Number() const {
+    double v = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || std::isnan(v)) Fail("must be a number");
+    return v;
+  }
+  std::string Text() const {
+    if (!node.IsScalar() || node.Scalar().empty()) Fail("must be a non-empty text");
+    return node.Scalar();
+  }
+  void RequireMap(const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) Fail("must be a map");
+    for (const auto& kv : node) {
+      const std::string k = kv.first.Scalar();
+      if (!allowed.contains(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        Where at_key = Child(k);
+        at_key.mark = kv.first.Mark();  // point at the misspelt key, not its value
+        at_key.Fail("unknown key (allowed: " + list + ")");
+      }
+    }
+  }
+};
+
+// A YAML value as override text: scalars as written, sequences in flow style ([1, 2, 3]).
+std::string ValueText(const Where& w) {
+  if (w.node.IsScalar()) return w.node.Scalar();
+  if (w.node.IsSequence()) {
+    YAML::Emitter e;
+    e << YAML::Flow << w.node;
+    return e.c_str();
+  }
+  w.Fail("must be a scalar or a list of scalars");
+}
+
+ChoiceValue ReadChoiceValue(const Where& w, const std::string& key) {
+  ChoiceValue v;
+  if (w.node.IsMap()) {
+    w.RequireMap({"label", "set"});
+    if (!w.Has("label")) w.Fail("a group of overrides needs a label (it is what runs.csv records)");
+    v.label = w.Child("label").Text();
+    const Where set = w.Child("set");
+    if (!set.node.IsMap() || set.node.size() == 0) set.Fail("must be a non-empty map of dotted keys to values");
+    for (const auto& kv : set.node) {
+      v.overrides.push_back(kv.first.Scalar() + "=" + ValueText(set.Child(kv.first.Scalar())));
+    }
+    return v;
+  }
+  if (key.empty()) w.Fail("a plain value needs the entry's `key` (or give {label, set: {key: value, …}})");
+  v.label = ValueText(w);
+  v.overrides.push_back(key + "=" + v.label);
+  return v;
+}
+
+int ReadSize(const Where& w) {
+  if (!w.Has("size")) return 1;
+  const double n = w.Child("size").Number();
+  if (n != std::floor(n) || n < 1 || n > 16) w.Child("size").Fail("must be a whole number in [1, 16]");
+  return static_cast<int>(n);
+}
+
+double NormalMass(double mean, double sd, double lo, double hi) {
+  const auto cdf = [&](double x) { return 0.5 * std::erfc(-(x - mean) / (sd * std::sqrt(2.0))); };
+  return cdf(hi) - cdf(lo);
+}
+
+Dispersion ReadDispersion(const Where& w) {
+  static const std::set<std::string> kKinds = {"uniform", "normal", "choice", "grid", "date_uniform"};
+  w.RequireMap({"key", "name", "uniform", "normal", "choice", "grid", "date_uniform"});
+  Dispersion d;
+  d.location = w.Location();
+  if (w.Has("key")) d.key = w.Child("key").Text();
+  std::string kind;
+  for (const auto& k : kKinds) {
+    if (!w.Has(k)) continue;
+    if (!kind.empty()) w.Child(k).Fail("an entry has exactly one distribution (also has " + kind + ")");
+    kind = k;
+  }
+  if (kind.empty()) w.Fail("needs one distribution: uniform, normal, choice, grid or date_uniform");
+  const Where s = w.Child(kind);
+  if (kind != "choice" && kind != "grid" && d.key.empty()) w.Fail("needs `key`, the dotted scenario key it sets");
+  if (kind == "uniform") {
+    d.kind = DispersionKind::kUniform;
+    s.RequireMap({"min", "max", "size"});
+    d.min = s.Child("min").Number();
+    d.max = s.Child("max").Number();
+    if (!(std::isfinite(d.min) && std::isfinite(d.max) && d.min < d.max)) s.Child("max").Fail("must be finite and > min");
+    d.size = ReadSize(s);
+  } else if (kind == "normal") {
+    d.kind = DispersionKind::kNormal;
+    s.RequireMap({"mean", "std", "min", "max", "size"});
+    d.mean = s.Child("mean").Number();
+    d.std_dev = s.Child("std").Number();
+    if (!(std::isfinite(d.mean))) s.Child("mean").Fail("must be finite");
+    if (!(std::isfinite(d.std_dev) && d.std_dev > 0)) s.Child("std").Fail("must be finite and > 0");
+    d.min = s.Has("min") ? s.Child("min").Number() : -INFINITY;
+    d.max = s.Has("max") ? s.Child("max").Number() : INFINITY;
+    if (!(d.min < d.max)) s.Child("max").Fail("must be > min");
+    // Truncation redraws; a window holding almost none of the distribution is a spec mistake.
+    if (NormalMass(d.mean, d.std_dev, d.min, d.max) < 0.01) {
+      s.Fail("the truncation [min, max] keeps less than 1 % of the normal distribution");
+    }
+    d.size = ReadSize(s);
+  } else if (kind == "date_uniform") {
+    d.kind = DispersionKind::kDateUniform;
+    s.RequireMap({"from", "to"});
+    try {
+      d.from = ParseUtcIso8601(s.Child("from").Text(), "from");
+      d.to = ParseUtcIso8601(s.Child("to").Text(), "to");
+    } catch (const InputError&) {
+      s.Fail("from/to must be UTC ISO-8601 dates such as 2015-01-01 or 2015-01-01T00:00:00Z");
+    }
+    if (!(d.from.seconds_since_j2000 < d.to.seconds_since_j2000)) s.Child("to").Fail("must be after from");
+  } else {
+    d.kind = kind == "grid" ? DispersionKind::kGrid : DispersionKind::kChoice;
+    if (!s.node.IsSequence() || s.node.size() == 0) s.Fail("must be a non-empty list of values or {label, set} groups");
+    std::set<std::string> labels;
+    for (std::size_t i = 0; i < s.node.size(); ++i) {
+      d.values.push_back(ReadChoiceValue(s.Item(i), d.key));
+      if (!labels.insert(d.values.back().label).second) s.Item(i).Fail("duplicate label");
+    }
+  }
+  d.name = w.Has("name") ? w.Child("name").Text() : d.key;
+  if (d.name.empty()) w.Fail("a choice/grid of groups needs a `name` (its runs.csv column)");
+  for (char c : d.name) {
+    if (c == ',' || c == '"' || c == '\n' || c == '\t') w.Child("name").Fail("must not contain , \" tab or newline");
+  }
+  return d;
+}
+
+// Override strings that exercise a dispersion's extremes (bounds, every listed value), used to
+// check at load time that the key exists and the scenario accepts the values.
+std::vector<std::vector<std::string>> Probes(const Dispersion& d) {
+  const auto num = [&](double v) {
+    std::string t = FormatDouble(v);
+    if (d.size > 1) {
+      std::string list = "[";
+      for (int i = 0; i < d.size; ++i) list += (i ? ", " : "") + t;
+      t = list + "]";
+    }
+    return std::vector<std::string>{d.key + "=" + t};
+  };
+  switch (d.kind) {
+    case DispersionKind::kUniform: return {num(d.min), num(d.max)};
+    case DispersionKind::kNormal: {
+      std::vector<std::vector<std::string>> p{num(d.mean)};
+      if (std::isfinite(d.min)) p.push_back(num(d.min));
+      if (std::isfinite(d.max)) p.push_back(num(d.max));
+      return p;
+    }
+    case DispersionKind::kDateUniform:
+      return {{d.key + "=" + FormatUtcIso8601(d.from)}, {d.key + "=" + FormatUtcIso8601(d.to)}};
+    case DispersionKind::kChoice:
+    case DispersionKind::kGrid: {
+      std::vector<std::vector<std::string>> p;
+      for (const auto& v : d.values) p.push_back(v.overrides);
+      return p;
+    }
+  }
+  return {};
+}
+
+std::string ReadFileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string OverrideKey(const std::string& flag) { return flag.substr(0, flag.find('=')); }
+
+}  // namespace
+
+long long CampaignSpec::GridCells() const {
+  long long cells = 1;
+  for (const auto& d : dispersions) {
+    if (d.kind == DispersionKind::kGrid) cells *= static_cast<long long>(d.values.size());
+  }
+  return cells;
+}
+
+std::vector<std::string> CampaignSpec::GroupColumns() const {
+  std::vector<std::string> names;
+  for (const auto& d : dispersions) {
+    if (d.kind == DispersionKind::kChoice || d.kind == DispersionKind::kGrid) names.push_back(d.name);
+  }
+  return names;
+}
+
+std::string HashHex(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::string>& cli_overrides,
+                              std::optional<long long> runs) {
+  const std::string text = ReadFileText(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  const Where top{path, "", root, root.Mark()};
+  top.RequireMap({"base", "runs", "seed", "set", "dispersions"});
+  CampaignSpec spec;
+  spec.config_path = path;
+
+  if (!top.Has("base")) top.Child("base").Fail("is required (the `magsim run` scenario the campaign disperses)");
+  const fs::path base = top.Child("base").Text();
+  spec.base_path = base.is_absolute() ? base.string() : (fs::path(path).parent_path() / base).lexically_normal().string();
+
+  if (runs) {
+    if (*runs < 1) throw InputError("--runs " + std::to_string(*runs) + ": must be ≥ 1");
+    spec.runs = *runs;
+  } else {
+    if (!top.Has("runs")) top.Child("runs").Fail("is required (or give --runs)");
+    const double n = top.Child("runs").Number();
+    if (n != std::floor(n) || n < 1 || n > 1e9) top.Child("runs").Fail("must be a whole number in [1, 1e9]");
+    spec.runs = static_cast<long long>(n);
+  }
+  if (!top.Has("seed")) top.Child("seed").Fail("is required (the master seed; every run's seed derives from it)");
+  {
+    const Where s = top.Child("seed");
+    const std::string t = s.Text();
+    if (t.find_first_not_of("0123456789") != std::string::npos || t.size() > 18) {
+      s.Fail("must be a whole number in [0, 1e18)");
+    }
+    spec.seed = std::stoull(t);
+  }
+  if (top.Has("set")) {
+    const Where s = top.Child("set");
+    if (!s.node.IsSequence()) s.Fail("must be a list of \"dotted.key=VALUE\" texts, as for --set");
+    for (std::size_t i = 0; i < s.node.size(); ++i) {
+      const std::string flag = s.Item(i).Text();
+      if (flag.find('=') == std::string::npos || flag.front() == '=') s.Item(i).Fail("expected \"dotted.key=VALUE\"");
+      spec.fixed_overrides.push_back(flag);
+    }
+  }
+  spec.fixed_overrides.insert(spec.fixed_overrides.end(), cli_overrides.begin(), cli_overrides.end());
+
+  if (top.Has("dispersions")) {
+    const Where list = top.Child("dispersions");
+    if (!list.node.IsSequence()) list.Fail("must be a list of {key, <distribution>} entries");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < list.node.size(); ++i) {
+      spec.dispersions.push_back(ReadDispersion(list.Item(i)));
+      if (!names.insert(spec.dispersions.back().name).second) list.Item(i).Fail("duplicate name " + spec.dispersions.back().name);
+    }
+  }
+
+  // Fixed overrides and dispersions must not fight over a key: which one won would be an accident
+  // of ordering.
+  std::set<std::string> dispersed;
+  for (const auto& d : spec.dispersions) {
+    for (const auto& probe : Probes(d)) {
+      for (const auto& o : probe) dispersed.insert(OverrideKey(o));
+    }
+  }
+  for (const auto& o : spec.fixed_overrides) {
+    if (dispersed.contains(OverrideKey(o))) {
+      throw InputError("--set " + o + ": " + OverrideKey(o) + " is dispersed by " + path + "; remove one of them");
+    }
+  }
+
+  // Validate: the base with the fixed overrides and the first probe of every dispersion (a dispersion
+  // may supply a key the base needs, e.g. inclination_deg once sun_synchronous is false), then each
+  // probe of each dispersion on top of the others' first probes.
+  std::vector<std::vector<std::vector<std::string>>> probes;
+  for (const auto& d : spec.dispersions) probes.push_back(Probes(d));
+  const auto sets_with = [&](std::size_t replaced, const std::vector<std::string>& probe) {
+    std::vector<std::string> sets = spec.fixed_overrides;
+    for (std::size_t j = 0; j < probes.size(); ++j) {
+      const auto& p = j == replaced ? probe : probes[j].front();
+      sets.insert(sets.end(), p.begin(), p.end());
+    }
+    return sets;
+  };
+  const auto rejected = [&](std::size_t i, const InputError& e) {
+    return InputError(spec.dispersions[i].location + ": dispersions[" + std::to_string(i) + "] (" +
+                      spec.dispersions[i].name + "): the scenario rejects a value of this dispersion: " + e.what());
+  };
+  ScenarioConfig base_config;
+  try {
+    base_config = LoadScenarioConfig(spec.base_path, sets_with(probes.size(), {}));
+  } catch (const InputError& e) {
+    // The scenario names an overridden key by its flag: blame the dispersion that set it.
+    const std::string what = e.what();
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      for (const auto& o : probes[i].front()) {
+        if (what.rfind("--set " + o + ":", 0) == 0) throw rejected(i, e);
+      }
+    }
+    throw InputError(top.Child("base").Location() + ": base scenario " + spec.base_path +
+                     " (with the first value of every dispersion): " + what);
+  }
+  for (const auto& loop : base_config.loops) spec.loop_names.push_back(loop.name);
+  for (std::size_t i = 0; i < spec.dispersions.size(); ++i) {
+    for (const auto& probe : probes[i]) {
+      const std::vector<std::string> sets = sets_with(i, probe);
+      try {
+        LoadScenarioConfig(spec.base_path, sets);
+      } catch (const InputError& e) {
+        throw rejected(i, e);
+      }
+    }
+  }
+
+  std::string identity = "magsim-mc-v1\n" + text + "\n--base--\n" + ReadFileText(spec.base_path) + "\n--runs--\n" +
+                         std::to_string(spec.runs) + "\n--set--\n";
+  for (const auto& o : cli_overrides) identity += o + "\n";
+  spec.fingerprint = HashHex(identity);
+  return spec;
+}
+
+}  // namespace magsim::mc

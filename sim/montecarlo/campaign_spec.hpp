@@ -1,0 +1,62 @@
+#pragma once
+/// The `magsim mc` configuration (docs/montecarlo.md has the annotated schema): a base scenario (any
+/// `magsim run` config), fixed `--set` overrides, and dispersions over dotted scenario keys. Every
+/// dispersed value becomes a `--set`-style override string handed to LoadScenarioConfig, so any key
+/// works and the scenario's own validation and messages are reused.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fieldmodels/time.hpp"
+
+namespace magsim::mc {
+
+enum class DispersionKind { kUniform, kNormal, kChoice, kGrid, kDateUniform };
+
+/// One value of a `choice` or `grid`: a single override of the dispersion's key, or a group of
+/// overrides under a label (e.g. sun-synchronous = {orbit.sun_synchronous: true}).
+struct ChoiceValue {
+  std::string label;                   ///< what the CSV column records
+  std::vector<std::string> overrides;  ///< "dotted.key=VALUE"
+};
+
+struct Dispersion {
+  std::string name;        ///< runs.csv column (default: key)
+  std::string key;         ///< dotted scenario key; empty for choice/grid of groups
+  DispersionKind kind{DispersionKind::kUniform};
+  double min{0.0}, max{0.0};             ///< uniform bounds; normal truncation bounds (±inf = none)
+  double mean{0.0}, std_dev{0.0};        ///< normal
+  int size{1};                           ///< uniform/normal: > 1 draws a vector [v1, …, v_size]
+  UtcTime from, to;                      ///< date_uniform: [from, to)
+  std::vector<ChoiceValue> values;       ///< choice / grid
+  std::string location;                  ///< "file:line:col" of the entry, for messages
+};
+
+struct CampaignSpec {
+  std::string config_path;               ///< the mc YAML as given
+  std::string base_path;                 ///< the base scenario, resolved relative to config_path
+  long long runs{0};
+  std::uint64_t seed{0};
+  std::vector<std::string> fixed_overrides;  ///< `set:` of the file, then the CLI --set flags
+  std::vector<Dispersion> dispersions;
+  std::vector<std::string> loop_names;   ///< loops of the base scenario, in order (CSV columns)
+  std::string fingerprint;               ///< hex hash of everything that determines the rows
+
+  /// Cells of the full-factorial grid (product of the grid sizes; 1 without grids).
+  long long GridCells() const;
+  /// Names of the choice/grid dispersions: summary.json breaks results down by their labels.
+  std::vector<std::string> GroupColumns() const;
+};
+
+/// Loads and validates `path`. `cli_overrides` are `--set` flags applied to every run; `runs` replaces
+/// the file's `runs`. Every dispersion is tried against the base scenario at its bounds / each value,
+/// so an unknown key or an invalid value fails here, naming the entry's file:line:col and key path.
+/// Throws InputError.
+CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::string>& cli_overrides = {},
+                              std::optional<long long> runs = std::nullopt);
+
+/// 64-bit FNV-1a, as 16 hex digits (fingerprints and journal line checks; not cryptographic).
+std::string HashHex(const std::string& text);
+
+}  // namespace magsim::mc

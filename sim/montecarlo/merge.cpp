@@ -1,0 +1,59 @@
+#include "merge.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "fieldmodels/input_error.hpp"
+#include "sim/montecarlo/campaign_outputs.hpp"
+#include "sim/montecarlo/run_row.hpp"
+
+namespace magsim::mc {
+
+namespace fs = std::filesystem;
+
+void MergeCampaigns(const std::vector<std::string>& inputs, const std::string& output) {
+  if (inputs.empty()) throw InputError("mc merge: give the shard directories to merge");
+  CampaignInfo info;
+  std::string header;
+  std::map<long long, std::string> rows;
+  for (std::size_t n = 0; n < inputs.size(); ++n) {
+    const std::string& dir = inputs[n];
+    const CampaignInfo shard = ReadCampaignInfo(dir);
+    if (n == 0) info = shard;
+    if (shard.fingerprint != info.fingerprint) {
+      throw InputError(dir + ": belongs to another campaign (fingerprint " + shard.fingerprint + " vs " +
+                       info.fingerprint + " of " + inputs[0] + ")");
+    }
+    const std::string csv = (fs::path(dir) / "runs.csv").string();
+    std::ifstream in(csv, std::ios::binary);
+    if (!in) throw InputError(csv + ": cannot open");
+    std::string line;
+    std::getline(in, line);
+    if (n == 0) header = line;
+    if (line != header) throw InputError(csv + ":1: header differs from " + inputs[0] + "/runs.csv");
+    for (int line_no = 2; std::getline(in, line); ++line_no) {
+      const long long index = RowIndex(line);
+      if (index < 0 || index >= info.runs) {
+        throw InputError(csv + ":" + std::to_string(line_no) + ": not a run row of this campaign");
+      }
+      const auto [it, inserted] = rows.emplace(index, line);
+      if (!inserted && it->second != line) {
+        throw InputError(csv + ":" + std::to_string(line_no) + ": run " + std::to_string(index) +
+                         " differs from the same run in another input");
+      }
+    }
+  }
+  if (static_cast<long long>(rows.size()) != info.runs) {
+    long long first_missing = 0;
+    while (rows.contains(first_missing)) ++first_missing;
+    throw InputError("mc merge: the inputs hold " + std::to_string(rows.size()) + " of " + std::to_string(info.runs) +
+                     " runs (first missing: run " + std::to_string(first_missing) + "); merge every shard");
+  }
+  std::error_code ec;
+  fs::create_directories(output, ec);
+  if (ec || !fs::is_directory(output)) throw InputError("--output " + output + ": cannot create the directory");
+  WriteCampaignOutputs(info, header, rows, output);
+}
+
+}  // namespace magsim::mc

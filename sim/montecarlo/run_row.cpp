@@ -1,0 +1,131 @@
+#include "run_row.hpp"
+
+#include <cmath>
+#include <exception>
+
+#include "fieldmodels/constants.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/montecarlo/sampling.hpp"
+#include "sim/run_command.hpp"
+#include "sim/run_outputs.hpp"
+#include "sim/scenario_config.hpp"
+
+namespace magsim::mc {
+namespace {
+
+constexpr const char* kLoopColumns[] = {"status",          "converged",           "effort_roll_Nms",
+                                        "effort_pitch_Nms", "effort_yaw_Nms",     "dipole_effort_Am2s",
+                                        "dipole_energy_A2m4s", "rod_saturated_steps", "near_singular_steps"};
+constexpr const char* kPenaltyColumns[] = {"penalty_roll_pct", "penalty_yaw_pct", "penalty_roll_yaw_pct",
+                                           "penalty_dipole_effort_pct", "penalty_dipole_energy_pct"};
+
+// One line per row (the journal relies on it) and quoting only where CSV needs it.
+std::string CsvField(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  }
+  if (text.find_first_of(",\"") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string Join(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + CsvField(fields[i]);
+  return line;
+}
+
+}  // namespace
+
+std::string RunsCsvHeader(const CampaignSpec& spec) {
+  std::vector<std::string> h = {"index", "seed"};
+  for (const auto& d : spec.dispersions) h.push_back(d.name);
+  h.push_back("inclination_deg");
+  for (const auto& loop : spec.loop_names) {
+    for (const char* c : kLoopColumns) h.push_back(loop + "_" + c);
+  }
+  for (const char* c : kPenaltyColumns) h.push_back(c);
+  h.push_back("status");
+  h.push_back("message");
+  return Join(h);
+}
+
+std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std::string& log_dir) {
+  const RunDraw draw = DrawRun(spec, run_index);
+  std::vector<std::string> f = {std::to_string(run_index), std::to_string(draw.seed)};
+  f.insert(f.end(), draw.values.begin(), draw.values.end());
+  const std::size_t metrics_begin = f.size();
+  f.resize(metrics_begin + 1 + spec.loop_names.size() * std::size(kLoopColumns) + std::size(kPenaltyColumns) + 2);
+  std::string& status = f[f.size() - 2];
+  std::string& message = f.back();
+  try {
+    std::vector<std::string> sets = draw.overrides;
+    if (log_dir.empty()) sets.push_back("output.log_interval_s=0");  // per-run logs only when asked
+    const ScenarioConfig config = LoadScenarioConfig(spec.base_path, sets);
+    f[metrics_begin] = FormatDouble(config.orbit.inclination_rad * kRadToDeg);
+    const RunSummary summary = log_dir.empty() ? RunClosedLoop(config) : RunAndWrite(config, log_dir);
+    status = "ok";
+    for (std::size_t l = 0; l < spec.loop_names.size(); ++l) {
+      for (const LoopMetrics& m : summary.loops) {
+        if (m.name != spec.loop_names[l]) continue;
+        std::size_t c = metrics_begin + 1 + l * std::size(kLoopColumns);
+        f[c++] = m.status;
+        f[c++] = m.converged ? "1" : "0";
+        for (int axis = 0; axis < 3; ++axis) f[c++] = FormatDouble(m.effort_applied_Nms[axis]);
+        f[c++] = FormatDouble(m.dipole_effort_Am2s);
+        f[c++] = FormatDouble(m.dipole_energy_A2m4s);
+        f[c++] = std::to_string(m.rod_saturated_steps);
+        f[c++] = std::to_string(m.near_singular_steps);
+        if (m.status != "ok" && status == "ok") {
+          status = m.status;
+          message = m.name + ": " + m.message;
+        }
+      }
+    }
+    const Penalties p = ComputePenalties(summary);
+    if (p.available) {
+      std::size_t c = f.size() - 2 - std::size(kPenaltyColumns);
+      for (double v : {p.roll, p.yaw, p.roll_yaw, p.dipole_effort, p.dipole_energy}) f[c++] = FormatDouble(v);
+    }
+  } catch (const std::exception& e) {
+    status = "error";
+    message = e.what();
+  }
+  return Join(f);
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+long long RowIndex(const std::string& row) {
+  const auto comma = row.find(',');
+  const std::string first = row.substr(0, comma);
+  if (first.empty() || first.find_first_not_of("0123456789") != std::string::npos || first.size() > 18) return -1;
+  return std::stoll(first);
+}
+
+}  // namespace magsim::mc

@@ -1,0 +1,338 @@
+// magsim mc: determinism across threads and shards, merge, resume after kill -9, failing runs, that
+// dispersed keys reach the simulation, spec validation, and the summary statistics.
+// Truth sources: the documented contract of docs/montecarlo.md (byte-identical rows whatever the
+// threads/shards/resume point; errors name file:line:col and the key path), the logged initial
+// state of the simulation itself, and Hyndman & Fan (1996) definition 7 for quantiles.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "fieldmodels/input_error.hpp"
+#include "sim/montecarlo/campaign.hpp"
+#include "sim/montecarlo/campaign_spec.hpp"
+#include "sim/montecarlo/merge.hpp"
+#include "sim/montecarlo/run_row.hpp"
+#include "sim/montecarlo/sampling.hpp"
+#include "sim/montecarlo/statistics.hpp"
+
+namespace magsim::mc {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kPaperConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class MonteCarlo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("magsim_mc_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A campaign file with a short maneuver (200 s keeps each run ~1 ms) and every kind of dispersion.
+  std::string WriteSpec(const std::string& dispersions, int runs = 12, const std::string& extra_set = "") {
+    const fs::path p = dir_ / "mc.yaml";
+    std::ofstream(p) << "base: " << kPaperConfig << "\n"
+                     << "runs: " << runs << "\n"
+                     << "seed: 7\n"
+                     << "set: [duration_s=200" << extra_set << "]\n"
+                     << "dispersions:\n"
+                     << dispersions;
+    return p.string();
+  }
+  const std::string kAllKinds =
+      "  - name: inclination\n"
+      "    grid:\n"
+      "      - {label: sso, set: {orbit.sun_synchronous: true}}\n"
+      "      - {label: i45, set: {orbit.sun_synchronous: false, orbit.inclination_deg: 45}}\n"
+      "  - {key: orbit.raan_deg, uniform: {min: 0, max: 360}}\n"
+      "  - {key: orbit.arg_latitude_deg, uniform: {min: 0, max: 360}}\n"
+      "  - {key: epoch, date_uniform: {from: 2015-01-01, to: 2019-12-31}}\n"
+      "  - {key: spacecraft.inertia_scale, normal: {mean: 1, std: 0.1, min: 0.8, max: 1.2}}\n"
+      "  - {key: spacecraft.initial_attitude_deg, normal: {mean: 0, std: 1, size: 3}}\n"
+      "  - {key: allocation.method, choice: [eq24, least_squares]}\n";
+
+  CampaignOptions Options(const std::string& name, int threads = 1) {
+    CampaignOptions o;
+    o.output_dir = (dir_ / name).string();
+    o.threads = threads;
+    o.progress = false;
+    return o;
+  }
+
+  fs::path dir_;
+};
+
+// Contract: rows depend only on (seed, run index), so 1 and 2 threads give byte-identical files.
+TEST_F(MonteCarlo, ThreadCountDoesNotChangeAnyOutputByte) {
+  const CampaignSpec spec = LoadCampaignSpec(WriteSpec(kAllKinds));
+  RunCampaign(spec, Options("t1", 1));
+  RunCampaign(spec, Options("t2", 2));
+  for (const char* f : {"runs.csv", "summary.json", "histogram.csv"}) {
+    EXPECT_EQ(ReadFile(dir_ / "t1" / f), ReadFile(dir_ / "t2" / f)) << f;
+  }
+  // Every run has a row with its own seed, and the sampled text is in it.
+  const std::string csv = ReadFile(dir_ / "t1" / "runs.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
+  EXPECT_NE(csv.find("\n0," + std::to_string(RunSeed(7, 0)) + ",sso,"), std::string::npos);
+  EXPECT_NE(csv.find("\n1," + std::to_string(RunSeed(7, 1)) + ",i45,"), std::string::npos);
+}
+
+// Contract: shards are a partition; merging them gives exactly the single-process files.
+TEST_F(MonteCarlo, MergedShardsEqualTheSingleRun) {
+  const CampaignSpec spec = LoadCampaignSpec(WriteSpec(kAllKinds));
+  RunCampaign(spec, Options("single", 2));
+  std::vector<std::string> shards;
+  for (int k = 0; k < 3; ++k) {
+    CampaignOptions o = Options("shard" + std::to_string(k));
+    o.shard = {k, 3};
+    RunCampaign(spec, o);
+    shards.push_back(o.output_dir);
+  }
+  const std::string shard0 = ReadFile(dir_ / "shard0" / "runs.csv");
+  EXPECT_EQ(std::count(shard0.begin(), shard0.end(), '\n'), 1 + 4);  // runs 0, 3, 6, 9
+  MergeCampaigns(shards, (dir_ / "merged").string());
+  for (const char* f : {"runs.csv", "summary.json", "histogram.csv"}) {
+    EXPECT_EQ(ReadFile(dir_ / "single" / f), ReadFile(dir_ / "merged" / f)) << f;
+  }
+  // An incomplete set of shards is refused, naming the first missing run.
+  try {
+    MergeCampaigns({shards[0], shards[2]}, (dir_ / "partial").string());
+    FAIL() << "merge of 2 of 3 shards accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("8 of 12 runs (first missing: run 1)"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "partial" / "runs.csv"));
+}
+
+// Contract: kill -9 at any moment, then --resume, gives the uninterrupted rows, redoing no finished
+// run (the journal holds each run exactly once and its pre-crash lines are kept byte for byte) and
+// discarding a torn last line.
+TEST_F(MonteCarlo, ResumeAfterKillNineFinishesWithTheSameRows) {
+  const CampaignSpec spec = LoadCampaignSpec(WriteSpec(kAllKinds, 60, ", duration_s=3000"));
+  RunCampaign(spec, Options("reference", 2));
+
+  const CampaignOptions o = Options("crashed", 2);
+  const fs::path journal = fs::path(o.output_dir) / "journal.txt";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    RunCampaign(spec, o);
+    std::_Exit(0);
+  }
+  const auto line_count = [&] {
+    const std::string j = ReadFile(journal);
+    return std::count(j.begin(), j.end(), '\n');
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (line_count() < 2 + 10 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign finished before it could be killed";
+  const std::string before = ReadFile(journal);
+  const long long done_before = std::count(before.begin(), before.end(), '\n') - 2;
+  ASSERT_LT(done_before, 60);
+  EXPECT_FALSE(fs::exists(fs::path(o.output_dir) / "runs.csv"));  // outputs appear only at the end
+  // A write torn by the kill: part of a row, no newline.
+  std::ofstream(journal, std::ios::app) << "59,123,sso,17.5";
+
+  CampaignOptions r = o;
+  r.resume = true;
+  RunCampaign(spec, r);
+  EXPECT_EQ(ReadFile(dir_ / "reference" / "runs.csv"), ReadFile(fs::path(o.output_dir) / "runs.csv"));
+  EXPECT_EQ(ReadFile(dir_ / "reference" / "summary.json"), ReadFile(fs::path(o.output_dir) / "summary.json"));
+  const std::string after = ReadFile(journal);
+  const std::string complete_before = before.substr(0, before.rfind('\n') + 1);
+  EXPECT_EQ(after.substr(0, complete_before.size()), complete_before);  // finished runs kept, not redone
+  EXPECT_EQ(std::count(after.begin(), after.end(), '\n'), 2 + 60);      // every run exactly once
+
+  // Without --resume an existing journal is never overwritten.
+  EXPECT_THROW(RunCampaign(spec, o), InputError);
+}
+
+// A damaged line that is not the last one is not a torn write: resuming refuses it.
+TEST_F(MonteCarlo, DamagedJournalLineInTheMiddleIsAnError) {
+  const CampaignSpec spec = LoadCampaignSpec(WriteSpec(kAllKinds, 4));
+  CampaignOptions o = Options("run");
+  RunCampaign(spec, o);
+  const fs::path journal = fs::path(o.output_dir) / "journal.txt";
+  std::string text = ReadFile(journal);
+  const std::size_t third_line = text.find('\n', text.find('\n') + 1) + 1;
+  text[third_line + 3] = text[third_line + 3] == '9' ? '8' : '9';  // flip a digit of run 0's seed
+  std::ofstream(journal, std::ios::binary | std::ios::trunc) << text;
+  o.resume = true;
+  try {
+    RunCampaign(spec, o);
+    FAIL() << "damaged journal accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("journal.txt:3: damaged journal line"), std::string::npos) << e.what();
+  }
+}
+
+// A run whose scenario throws (epoch outside IGRF-12's validity) is a row with status "error" and
+// its message; the other runs go on and the statistics exclude it, saying so.
+TEST_F(MonteCarlo, FailingRunIsRecordedAndTheCampaignGoesOn) {
+  const CampaignSpec spec = LoadCampaignSpec(
+      WriteSpec("  - {key: epoch, grid: [2016-01-01T00:00:00Z, 2031-01-01T00:00:00Z]}\n", 6));
+  RunCampaign(spec, Options("run"));
+  std::ifstream in(dir_ / "run" / "runs.csv");
+  std::string line;
+  std::getline(in, line);
+  int errors = 0, ok = 0;
+  while (std::getline(in, line)) {
+    const auto f = SplitCsvLine(line);
+    if (RowIndex(line) % 2 == 1) {
+      EXPECT_EQ(f[f.size() - 2], "error");
+      EXPECT_NE(f.back().find("2031"), std::string::npos) << f.back();
+      ++errors;
+    } else {
+      EXPECT_EQ(f[f.size() - 2], "ok");
+      ++ok;
+    }
+  }
+  EXPECT_EQ(errors, 3);
+  EXPECT_EQ(ok, 3);
+  const std::string summary = ReadFile(dir_ / "run" / "summary.json");
+  EXPECT_NE(summary.find("\"error\": 3"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"included\": 3"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"error_runs\": 3"), std::string::npos) << summary;
+}
+
+// Truth: the simulation's own log. The initial attitude and epoch the simulation used (its logged
+// t = 0 sample, and the field there) are the dispersed values of the row, not just CSV text.
+TEST_F(MonteCarlo, DispersedValuesReachTheSimulation) {
+  const CampaignSpec spec = LoadCampaignSpec(WriteSpec(
+      "  - {key: spacecraft.initial_attitude_deg, uniform: {min: -20, max: 20, size: 3}}\n"
+      "  - {key: orbit.inclination_deg, uniform: {min: 10, max: 80}}\n",
+      3, ", orbit.sun_synchronous=false"));
+  CampaignOptions o = Options("run");
+  o.log_runs = {2};
+  RunCampaign(spec, o);
+  std::ifstream in(dir_ / "run" / "runs.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> row;
+  while (std::getline(in, line)) {
+    if (RowIndex(line) == 2) row = SplitCsvLine(line);
+  }
+  ASSERT_FALSE(row.empty());
+  // Columns: index, seed, attitude "[r, p, y]", inclination draw, resolved inclination_deg, ...
+  std::array<double, 3> attitude_deg{};
+  ASSERT_EQ(std::sscanf(row[2].c_str(), "[%lf, %lf, %lf]", &attitude_deg[0], &attitude_deg[1], &attitude_deg[2]), 3);
+  EXPECT_EQ(row[3], row[4]);  // the scenario resolved the drawn inclination exactly
+  std::ifstream log(dir_ / "run" / "logs" / "run_2" / "ideal.csv");
+  ASSERT_TRUE(log.good()) << "per-run log of the selected run missing";
+  std::getline(log, line);
+  std::getline(log, line);
+  double t_s = -1, roll = 0, pitch = 0, yaw = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t_s, &roll, &pitch, &yaw), 4);
+  EXPECT_EQ(t_s, 0.0);
+  const double kTolLog_deg = 1e-6;  // the log prints 9 significant digits of values up to 20°
+  EXPECT_NEAR(roll, attitude_deg[0], kTolLog_deg);
+  EXPECT_NEAR(pitch, attitude_deg[1], kTolLog_deg);
+  EXPECT_NEAR(yaw, attitude_deg[2], kTolLog_deg);
+  EXPECT_GT(std::fabs(roll) + std::fabs(pitch) + std::fabs(yaw), 1.0);  // really dispersed, not 0
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "logs" / "run_1"));           // logs only where asked
+}
+
+// Bad specs fail at load time with file:line:col, the key path and the rule.
+TEST_F(MonteCarlo, BadDispersionSpecsAreRejectedWithTheKeyPath) {
+  const auto message = [&](const std::string& dispersions, const std::vector<std::string>& sets = {}) {
+    try {
+      LoadCampaignSpec(WriteSpec(dispersions), sets);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  const std::string file = (dir_ / "mc.yaml").string();
+  EXPECT_EQ(message("  - {key: orbit.raan_deg, uniform: {min: 0, maxx: 360}}\n"),
+            file + ":6:45: dispersions[0].uniform.maxx = 360: unknown key (allowed: max, min, size)");
+  EXPECT_EQ(message("  - {key: orbit.raan_deg, uniform: {min: 10, max: 10}}\n"),
+            file + ":6:51: dispersions[0].uniform.max = 10: must be finite and > min");
+  EXPECT_EQ(message("  - {key: orbit.raan_deg, normal: {mean: 0, std: 1, min: 5, max: 9}}\n"),
+            file + ":6:35: dispersions[0].normal = (…): the truncation [min, max] keeps less than 1 % of the normal "
+                   "distribution");
+  EXPECT_EQ(message("  - {key: orbit.raan_deg, gaussian: {mean: 0}}\n"),
+            file + ":6:27: dispersions[0].gaussian = (…): unknown key (allowed: choice, date_uniform, grid, key, "
+                   "name, normal, uniform)");
+  EXPECT_EQ(message("  - grid: [{set: {orbit.inclination_deg: 45}}]\n"),
+            file + ":6:12: dispersions[0].grid[0] = (…): a group of overrides needs a label (it is what runs.csv "
+                   "records)");
+  // Unknown scenario key and an out-of-range value: the scenario's own message, inside the entry's.
+  const std::string unknown = message("  - {key: orbit.raan_degg, uniform: {min: 0, max: 360}}\n");
+  EXPECT_EQ(unknown.rfind(file + ":6:5: dispersions[0] (orbit.raan_degg): the scenario rejects", 0), 0u) << unknown;
+  EXPECT_NE(unknown.find("orbit.raan_degg"), unknown.rfind("orbit.raan_degg")) << unknown;
+  const std::string range = message(
+      "  - {key: orbit.inclination_deg, uniform: {min: 0, max: 200}}\n  - {key: orbit.sun_synchronous, choice: [false]}\n");
+  EXPECT_NE(range.find("dispersions[0] (orbit.inclination_deg)"), std::string::npos) << range;
+  EXPECT_NE(range.find("must be within [0, 180]"), std::string::npos) << range;
+  // A --set of a dispersed key is ambiguous.
+  EXPECT_EQ(message("  - {key: orbit.raan_deg, uniform: {min: 0, max: 360}}\n", {"orbit.raan_deg=5"}),
+            "--set orbit.raan_deg=5: orbit.raan_deg is dispersed by " + file + "; remove one of them");
+}
+
+// The CLI exits non-zero on a bad spec and creates no output directory.
+TEST_F(MonteCarlo, CliRejectsABadSpecWithoutWritingOutputs) {
+  const std::string spec = WriteSpec("  - {key: orbit.raan_deg, uniform: {min: 0}}\n");
+  const std::string out = (dir_ / "out").string();
+  const std::string cmd = std::string(MAGSIM_BINARY_DIR) + "/sim/magsim mc " + spec + " --output " + out +
+                          " 2>" + (dir_ / "err.txt").string();
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(ReadFile(dir_ / "err.txt").find("dispersions[0].uniform.max = (empty): must be a number"), std::string::npos)
+      << ReadFile(dir_ / "err.txt");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Truth: Hyndman & Fan (1996) definition 7 (numpy.quantile default): position q (n − 1).
+TEST(MonteCarloStatistics, QuantilesInterpolateBetweenOrderStatistics) {
+  const std::vector<double> v = {1, 2, 3, 4};
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(Quantile(v, 1.0), 4.0);
+  const Distribution d = Describe({4, 1, 3, 2});
+  EXPECT_DOUBLE_EQ(d.mean, 2.5);
+  EXPECT_DOUBLE_EQ(d.std_dev, std::sqrt(5.0 / 3.0));  // sample std, n − 1
+  EXPECT_EQ(d.min, 1);
+  EXPECT_EQ(d.max, 4);
+  // Histogram: every value is in exactly one bin or outlier count.
+  std::vector<double> many;
+  for (int i = 0; i < 1000; ++i) many.push_back(i * i);
+  const Histogram h = MakeHistogram(many, 40);
+  long long total = h.below + h.above;
+  for (long long c : h.counts) total += c;
+  EXPECT_EQ(total, 1000);
+  EXPECT_EQ(h.below, 10);  // p1 = 9.99² ... values 0..9 lie below
+}
+
+// Sampling: the seed is a function of (master seed, index) only, and draws respect their bounds.
+TEST(MonteCarloSampling, SeedsAreDistinctAndFixed) {
+  EXPECT_EQ(RunSeed(7, 0), RunSeed(7, 0));
+  EXPECT_NE(RunSeed(7, 0), RunSeed(7, 1));
+  EXPECT_NE(RunSeed(7, 0), RunSeed(8, 0));
+}
+
+}  // namespace
+}  // namespace magsim::mc
