@@ -29,10 +29,15 @@ void AsyncLoopLogs::Push(std::size_t loop) {
   changed_.wait(lock, [this] { return queue_.size() < kMaxQueuedChunks || error_; });
   if (error_) return;  // Finish() rethrows it
   queue_.push_back({loop, std::move(staging_[loop])});
+  if (free_buffers_.empty()) {
+    staging_[loop] = {};
+    staging_[loop].reserve(kChunkSamples);
+  } else {
+    staging_[loop] = std::move(free_buffers_.back());
+    free_buffers_.pop_back();
+  }
   lock.unlock();
   changed_.notify_all();
-  staging_[loop] = {};
-  staging_[loop].reserve(kChunkSamples);
 }
 
 void AsyncLoopLogs::WriterMain() {
@@ -48,6 +53,9 @@ void AsyncLoopLogs::WriterMain() {
     changed_.notify_all();
     try {
       for (const LoopSample& s : chunk.samples) writers_[chunk.loop]->Write(s);
+      chunk.samples.clear();  // keeps its capacity
+      std::lock_guard lock(mutex_);
+      free_buffers_.push_back(std::move(chunk.samples));
     } catch (...) {
       std::lock_guard lock(mutex_);
       error_ = std::current_exception();

@@ -1,7 +1,9 @@
 #include "run_outputs.hpp"
 
 #include <charconv>
+#include <charconv>
 #include <cmath>
+#include <cstring>
 
 #include "fieldmodels/constants.hpp"
 #include "sim/json_writer.hpp"
@@ -36,9 +38,10 @@ std::string LoopCsvHeader() {
          "Bmodel_x_nT,Bmodel_y_nT,Bmodel_z_nT,Btrue_x_nT,Btrue_y_nT,Btrue_z_nT\n";
 }
 
-LoopCsvWriter::LoopCsvWriter(const std::string& path) : file_(path) {
-  buffer_ = LoopCsvHeader();
-  buffer_.reserve(1 << 17);
+LoopCsvWriter::LoopCsvWriter(const std::string& path) : file_(path), buffer_(kBufferBytes) {
+  const std::string header = LoopCsvHeader();
+  std::memcpy(buffer_.data(), header.data(), header.size());
+  used_ = header.size();
 }
 
 void LoopCsvWriter::Write(const LoopSample& s) {
@@ -65,19 +68,21 @@ void LoopCsvWriter::Write(const LoopSample& s) {
                            s.B_true_B_T.x() * kNanoteslaPerTesla,
                            s.B_true_B_T.y() * kNanoteslaPerTesla,
                            s.B_true_B_T.z() * kNanoteslaPerTesla};
-  bool first = true;
+  // Formatted straight into the byte buffer (to_chars, no std::string appends): the text of the
+  // logs is the writer thread's whole job, and appends cost as much as the formatting.
+  if (used_ + kMaxRowBytes > buffer_.size()) Flush();
+  char* p = buffer_.data() + used_;
   for (double v : values) {
-    if (!first) buffer_ += ',';
-    first = false;
-    AppendShortest(buffer_, v);
+    p = std::to_chars(p, p + kMaxNumberBytes, v).ptr;
+    *p++ = ',';
   }
-  buffer_ += '\n';
-  if (buffer_.size() > (1 << 16)) Flush();
+  p[-1] = '\n';
+  used_ = static_cast<std::size_t>(p - buffer_.data());
 }
 
 void LoopCsvWriter::Flush() {
-  file_.stream().write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-  buffer_.clear();
+  file_.stream().write(buffer_.data(), static_cast<std::streamsize>(used_));
+  used_ = 0;
 }
 
 void LoopCsvWriter::Commit() {

@@ -16,7 +16,8 @@ namespace magsim {
 /// Header of a loop CSV: column names with units.
 std::string LoopCsvHeader();
 
-/// Streams LoopSample rows into an atomic file (formatting into a buffer, written in large blocks).
+/// Streams LoopSample rows into an atomic file at full double precision (shortest round-trip
+/// text), formatting into a byte buffer that is written in large blocks.
 class LoopCsvWriter {
  public:
   explicit LoopCsvWriter(const std::string& path);
@@ -24,9 +25,14 @@ class LoopCsvWriter {
   void Commit();
 
  private:
+  static constexpr std::size_t kMaxNumberBytes = 25;  // "-2.2250738585072014e-308" plus one
+  static constexpr std::size_t kColumns = 23;
+  static constexpr std::size_t kMaxRowBytes = kColumns * (kMaxNumberBytes + 1);
+  static constexpr std::size_t kBufferBytes = 1 << 18;
   void Flush();
   AtomicOutputFile file_;
-  std::string buffer_;
+  std::vector<char> buffer_;
+  std::size_t used_{0};
 };
 
 /// The penalties of the `dipole` loop against the `igrf` loop; NaN (and a note saying why) when
