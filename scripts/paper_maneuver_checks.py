@@ -30,7 +30,8 @@ def loop(summary, name):
 
 
 def fmt(v, spec="+.1f"):
-    return "n/a" if v is None else format(v, spec)
+    """A penalty in percent; n/a where magsim computed none (a loop did not finish with status ok)."""
+    return "n/a" if v is None else format(v, spec) + " %"
 
 
 def describe(l):
@@ -48,8 +49,8 @@ for step in ["1", "0.5", "0.25", "0.125"]:
     r, d = loop(s, "igrf"), loop(s, "dipole")
     ry = lambda l: l["effort_applied_Nms"][0] + l["effort_applied_Nms"][2]
     p = s["penalty_percent"]
-    print(f"| {step} | {ry(r):.5g} | {ry(d):.5g} | {d['dipole_effort_Am2s']:.5g} | {fmt(p['roll_yaw'])} % | "
-          f"{fmt(p['dipole_effort'])} % |")
+    print(f"| {step} | {ry(r):.5g} | {ry(d):.5g} | {d['dipole_effort_Am2s']:.5g} | {fmt(p['roll_yaw'])} | "
+          f"{fmt(p['dipole_effort'])} |")
 
 print("\n### Penalty across the RAAN\n")
 print("| RAAN [°] | penalty roll | penalty yaw | penalty roll+yaw | penalty dipole effort | dipole loop converged | "
@@ -59,5 +60,5 @@ for raan in range(0, 360, 30):
     s = run(f"orbit.raan_deg={raan}")
     p = s["penalty_percent"]
     d, r = loop(s, "dipole"), loop(s, "igrf")
-    print(f"| {raan} | {fmt(p['roll'])} % | {fmt(p['yaw'])} % | {fmt(p['roll_yaw'])} % | {fmt(p['dipole_effort'])} % | "
+    print(f"| {raan} | {fmt(p['roll'])} | {fmt(p['yaw'])} | {fmt(p['roll_yaw'])} | {fmt(p['dipole_effort'])} | "
           f"{describe(d)} | {describe(r)} | {d['near_singular_steps']}/{r['near_singular_steps']} |")
