@@ -83,6 +83,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
                               c.actuators.max_wheel_momentum_Nms};
   CheckActuatorLimits(limits);
   const bool derivative_on_measurement = c.controller.derivative_on == "measurement";
+  const bool allocate_eq24 = c.allocation.method == "eq24";  // decided once, not per sample
   const Eigen::Vector3d residual_dipole_B = ToVector(c.disturbances.residual_dipole_Am2);
   const bool has_residual = residual_dipole_B.squaredNorm() > 0.0;
 
@@ -196,7 +197,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
           const Eigen::Vector3d B_model_I = L.model_index == -2 ? B_true_I : model_field_I[L.model_index];
           L.B_model_B = R_BI * B_model_I;
           const AllocationResult a =
-              c.allocation.method == "eq24"
+              allocate_eq24
                   ? AllocateEq24(L.T_c_B, L.B_model_B, c.allocation.singular_fraction)
                   : AllocateLeastSquares(L.T_c_B, L.B_model_B, c.allocation.regularization);
           L.m_cmd_B = a.m_B_Am2;
