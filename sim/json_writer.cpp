@@ -90,12 +90,6 @@ JsonWriter& JsonWriter::String(const std::string& key, const std::string& value)
   return *this;
 }
 
-JsonWriter& JsonWriter::Null(const std::string& key) {
-  Key(key);
-  out_ << "null";
-  return *this;
-}
-
 JsonWriter& JsonWriter::Numbers(const std::string& key, const std::vector<double>& values) {
   Key(key);
   out_ << '[';

@@ -18,7 +18,6 @@ class JsonWriter {
   JsonWriter& Integer(const std::string& key, long long value);
   JsonWriter& Bool(const std::string& key, bool value);
   JsonWriter& String(const std::string& key, const std::string& value);
-  JsonWriter& Null(const std::string& key);
   JsonWriter& Numbers(const std::string& key, const std::vector<double>& values);
   /// Finishes the document with a newline.
   void End() { out_ << '\n'; }
