@@ -1,16 +1,24 @@
 // Closed-loop speed (issue 3): the paper maneuver, 12 000 s at 0.5 s steps, three loops with the
 // degree-13 truth, in-process.
 //   BM_PaperManeuver/0   logging off (RunClosedLoop, no sink)
-//   BM_PaperManeuver/1   1 Hz CSV logs of all three loops written to a temporary directory
-//                        (RunAndWrite, the same code path as `magsim run`)
-// The logging overhead is the ratio of the two medians.
+//   BM_PaperManeuver/1   1 Hz CSV logs of all three loops and the summaries written to a new
+//                        directory (RunAndWrite, the same code path as `magsim run`); the previous
+//                        iteration's directory is deleted with the clock stopped
+//   BM_PaperManeuver/2   the same, but into the directory of the previous iteration: replacing
+//                        old logs makes the kernel free their pages inside the timed rename
+// The logging overhead is the ratio of the medians of /1 and /0.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <charconv>
+#include <cstdio>
 #include <filesystem>
 
+#include "fieldmodels/constants.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/general_format.hpp"
 #include "sim/run_command.hpp"
+#include "sim/run_outputs.hpp"
 #include "sim/scenario_config.hpp"
 
 namespace {
@@ -18,12 +26,17 @@ namespace {
 const std::string kConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
 
 void BM_PaperManeuver(benchmark::State& state) {
-  const bool logging = state.range(0) != 0;
+  const int variant = static_cast<int>(state.range(0));
   const magsim::ScenarioConfig config =
-      magsim::LoadScenarioConfig(kConfig, {logging ? "output.log_interval_s=1" : "output.log_interval_s=0"});
+      magsim::LoadScenarioConfig(kConfig, {variant == 0 ? "output.log_interval_s=0" : "output.log_interval_s=1"});
   const auto dir = std::filesystem::temp_directory_path() / ("magsim_bench_" + std::to_string(::getpid()));
   for (auto _ : state) {
-    const magsim::RunSummary s = logging ? magsim::RunAndWrite(config, dir.string()) : magsim::RunClosedLoop(config);
+    if (variant == 1) {
+      state.PauseTiming();
+      std::filesystem::remove_all(dir);
+      state.ResumeTiming();
+    }
+    const magsim::RunSummary s = variant == 0 ? magsim::RunClosedLoop(config) : magsim::RunAndWrite(config, dir.string());
     benchmark::DoNotOptimize(s.loops.data());
   }
   std::filesystem::remove_all(dir);
@@ -32,7 +45,73 @@ void BM_PaperManeuver(benchmark::State& state) {
                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_PaperManeuver)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PaperManeuver)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The parts of the logging overhead, each alone on one thread:
+//   BM_PaperManeuverSamplesOnly  the simulation producing its 1 Hz samples into a sink that drops them
+//   BM_LoopCsvWriter/<digits>    formatting and writing one loop's 12 000 recorded samples
+void BM_PaperManeuverSamplesOnly(benchmark::State& state) {
+  const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, {"output.log_interval_s=1"});
+  for (auto _ : state) {
+    const magsim::RunSummary s = magsim::RunClosedLoop(
+        config, [](std::size_t, const magsim::LoopSample& x) { benchmark::DoNotOptimize(&x); });
+    benchmark::DoNotOptimize(s.loops.data());
+  }
+}
+BENCHMARK(BM_PaperManeuverSamplesOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LoopCsvWriter(benchmark::State& state) {
+  const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, {"output.log_interval_s=1"});
+  std::vector<magsim::LoopSample> samples;
+  magsim::RunClosedLoop(config, [&](std::size_t loop, const magsim::LoopSample& x) {
+    if (loop == 1) samples.push_back(x);  // the dipole loop
+  });
+  const auto path = std::filesystem::temp_directory_path() / ("magsim_bench_" + std::to_string(::getpid()) + ".csv");
+  for (auto _ : state) {
+    magsim::LoopCsvWriter writer(path.string(), static_cast<int>(state.range(0)));
+    for (const auto& x : samples) writer.Write(x);
+    writer.Commit();
+  }
+  std::filesystem::remove(path);
+  state.counters["ns_per_number"] = benchmark::Counter(23.0 * static_cast<double>(samples.size()) * state.iterations(),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LoopCsvWriter)->Arg(9)->Arg(17)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+
+
+// One loop's logged values (the dipole loop at 1 Hz) formatted into memory: std::to_chars shortest
+// round trip (/0, what the logs used before), FormatGeneral with 9 digits (/1, the default) and
+// snprintf("%.9g") (/2, the same text through the C library).
+void BM_FormatLogValues(benchmark::State& state) {
+  const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, {"output.log_interval_s=1"});
+  std::vector<double> values;
+  magsim::RunClosedLoop(config, [&](std::size_t loop, const magsim::LoopSample& x) {
+    if (loop != 1) return;
+    for (double v : {x.time_s, x.attitude_rad[0] * magsim::kRadToDeg, x.attitude_rad[1] * magsim::kRadToDeg,
+                     x.attitude_rad[2] * magsim::kRadToDeg, x.w_BI_B_rad_s.x() * magsim::kRadToDeg,
+                     x.T_commanded_B_Nm.x(), x.T_applied_B_Nm.z(), x.m_B_Am2.x(), x.tau_wheel_Nm,
+                     x.wheel_momentum_Nms, x.B_model_B_T.y() * magsim::kNanoteslaPerTesla,
+                     x.B_true_B_T.z() * magsim::kNanoteslaPerTesla}) {
+      values.push_back(v);
+    }
+  });
+  std::vector<char> text(values.size() * (magsim::kMaxGeneralChars + 1));
+  for (auto _ : state) {
+    char* p = text.data();
+    for (double v : values) {
+      switch (state.range(0)) {
+        case 0: p = std::to_chars(p, p + magsim::kMaxGeneralChars, v).ptr; break;
+        case 1: p = magsim::FormatGeneral(p, v, 9); break;
+        default: p += std::snprintf(p, magsim::kMaxGeneralChars + 1, "%.9g", v); break;
+      }
+      *p++ = ',';
+    }
+    benchmark::DoNotOptimize(p);
+  }
+  state.counters["ns_per_number"] = benchmark::Counter(static_cast<double>(values.size()) * state.iterations(),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FormatLogValues)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-

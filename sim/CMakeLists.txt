@@ -6,8 +6,10 @@ add_library(magsim_sim
   scenario_config.cpp
   field_source.cpp
   closed_loop.cpp
+  general_format.cpp
   run_outputs.cpp
   async_loop_logs.cpp
+  thread_placement.cpp
   run_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,9 +1,15 @@
 #pragma once
 /// Per-loop CSV logs written by a background thread, so formatting text does not slow the
-/// simulation: the simulation thread only copies each LoopSample into a chunk; full chunks go
-/// through a bounded queue (memory stays constant whatever the duration: the producer waits when
-/// the writer falls behind) to one writer thread that formats and writes them. Files are atomic
+/// simulation: the simulation thread only copies each LoopSample into a small chunk; full chunks
+/// go through a bounded queue to one writer thread that formats and writes them. Files are atomic
 /// (AtomicOutputFile): they appear under their names only after Finish().
+///
+/// Sized for a machine where a fresh page costs ~10 µs to touch and a cross-core wake-up a few µs
+/// (measured on the CI machine kind; issue 3 note): the sample buffers are small and recycled, so
+/// memory stays constant whatever the duration (at most kMaxQueuedChunks queued, one being
+/// written, one staging per loop; the producer waits when the queue is full), and the simulation
+/// thread never wakes the writer, which polls every kPollPeriod instead.
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <memory>
@@ -19,7 +25,8 @@ namespace magsim {
 
 class AsyncLoopLogs {
  public:
-  explicit AsyncLoopLogs(const std::vector<std::string>& paths);
+  /// One CSV per path, numbers with `digits` significant digits (LoopCsvWriter).
+  AsyncLoopLogs(const std::vector<std::string>& paths, int digits);
   ~AsyncLoopLogs();  // without Finish(): stops the writer and discards the temporary files
   AsyncLoopLogs(const AsyncLoopLogs&) = delete;
   AsyncLoopLogs& operator=(const AsyncLoopLogs&) = delete;
@@ -29,27 +36,29 @@ class AsyncLoopLogs {
   void Finish();
 
  private:
+  using Samples = std::vector<LoopSample>;
   struct Chunk {
     std::size_t loop;
-    std::vector<LoopSample> samples;
+    Samples samples;
   };
-  static constexpr std::size_t kChunkSamples = 256;
-  static constexpr std::size_t kMaxQueuedChunks = 32;
+  static constexpr std::size_t kChunkSamples = 64;     // 12 KB
+  static constexpr std::size_t kMaxQueuedChunks = 32;  // the producer waits beyond this
+  static constexpr std::chrono::microseconds kPollPeriod{500};  // the writer's wake-up period
 
   void Push(std::size_t loop);
+  Samples TakeFreeBuffer();  // with the lock held
   void WriterMain();
   void Stop();
 
   std::vector<std::unique_ptr<LoopCsvWriter>> writers_;
-  std::vector<std::vector<LoopSample>> staging_;  // per loop, owned by the simulation thread
+  std::vector<Samples> staging_;  // per loop, owned by the simulation thread
   std::mutex mutex_;
-  std::condition_variable changed_;
+  std::condition_variable writer_wake_, producer_wake_;
   std::vector<Chunk> queue_;
-  // Emptied sample buffers handed back by the writer: reusing them avoids a fresh allocation (and
-  // its page faults, 10 % of a logged run's time before this) for every chunk.
-  std::vector<std::vector<LoopSample>> free_buffers_;
-  bool closing_{false};
+  std::vector<Samples> free_buffers_;  // emptied chunks handed back by the writer, reused
+  bool producer_waiting_{false}, closing_{false};
   std::exception_ptr error_;
+  int simulation_cpu_{-1};  // where the constructing (simulation) thread ran
   std::thread writer_;
 };
 

@@ -28,7 +28,7 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   std::optional<AsyncLoopLogs> logs;
   SampleSink sink;
   if (!log_paths.empty()) {
-    logs.emplace(log_paths);
+    logs.emplace(log_paths, config.log_digits);
     sink = [&logs](std::size_t i, const LoopSample& s) { logs->Write(i, s); };
   }
   RunSummary summary = RunClosedLoop(config, sink);

@@ -1,7 +1,6 @@
 #include "run_outputs.hpp"
 
 #include <charconv>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 
@@ -10,13 +9,6 @@
 
 namespace magsim {
 namespace {
-
-// Shortest text that reads back as the same double (std::to_chars), appended without a temporary.
-void AppendShortest(std::string& out, double v) {
-  char buf[32];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, ec == std::errc() ? ptr : buf);
-}
 
 const LoopMetrics* FindLoop(const RunSummary& s, const std::string& name) {
   for (const auto& L : s.loops) {
@@ -38,7 +30,12 @@ std::string LoopCsvHeader() {
          "Bmodel_x_nT,Bmodel_y_nT,Bmodel_z_nT,Btrue_x_nT,Btrue_y_nT,Btrue_z_nT\n";
 }
 
-LoopCsvWriter::LoopCsvWriter(const std::string& path) : file_(path), buffer_(kBufferBytes) {
+LoopCsvWriter::LoopCsvWriter(const std::string& path, int digits) : file_(path), digits_(digits) {}
+
+void LoopCsvWriter::StartBuffer() {
+  // Allocated on first use, that is on the writer thread of AsyncLoopLogs, which then also takes
+  // the page faults of first touching it.
+  buffer_.resize(kBufferBytes);
   const std::string header = LoopCsvHeader();
   std::memcpy(buffer_.data(), header.data(), header.size());
   used_ = header.size();
@@ -68,12 +65,13 @@ void LoopCsvWriter::Write(const LoopSample& s) {
                            s.B_true_B_T.x() * kNanoteslaPerTesla,
                            s.B_true_B_T.y() * kNanoteslaPerTesla,
                            s.B_true_B_T.z() * kNanoteslaPerTesla};
-  // Formatted straight into the byte buffer (to_chars, no std::string appends): the text of the
-  // logs is the writer thread's whole job, and appends cost as much as the formatting.
+  // Formatted straight into the byte buffer (no std::string appends): the text of the logs is the
+  // writer thread's whole job, and appends cost as much as the formatting.
+  if (buffer_.empty()) StartBuffer();
   if (used_ + kMaxRowBytes > buffer_.size()) Flush();
   char* p = buffer_.data() + used_;
   for (double v : values) {
-    p = std::to_chars(p, p + kMaxNumberBytes, v).ptr;
+    p = FormatGeneral(p, v, digits_);
     *p++ = ',';
   }
   p[-1] = '\n';
@@ -86,6 +84,7 @@ void LoopCsvWriter::Flush() {
 }
 
 void LoopCsvWriter::Commit() {
+  if (buffer_.empty()) StartBuffer();  // a log without rows still has its header
   Flush();
   file_.Commit();
 }
@@ -163,6 +162,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   j.Number("step_s", c.step_s);
   j.Number("control_period_s", c.step_s * c.StepsPerControlSample());
   j.Number("log_interval_s", c.log_interval_s);
+  j.Integer("log_digits", c.log_digits);
   j.BeginObject("orbit");
   j.Number("altitude_km", c.orbit.altitude_m / 1000.0);
   j.Bool("sun_synchronous", c.orbit.sun_synchronous);

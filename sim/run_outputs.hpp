@@ -9,6 +9,7 @@
 
 #include "sim/atomic_file.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/general_format.hpp"
 #include "sim/scenario_config.hpp"
 
 namespace magsim {
@@ -16,21 +17,24 @@ namespace magsim {
 /// Header of a loop CSV: column names with units.
 std::string LoopCsvHeader();
 
-/// Streams LoopSample rows into an atomic file at full double precision (shortest round-trip
-/// text), formatting into a byte buffer that is written in large blocks.
+/// Streams LoopSample rows into an atomic file, each number with `digits` significant digits as
+/// printf("%.*g") prints it (17 digits read back to the same double), formatting into a byte
+/// buffer that is written in large blocks.
 class LoopCsvWriter {
  public:
-  explicit LoopCsvWriter(const std::string& path);
+  LoopCsvWriter(const std::string& path, int digits);
   void Write(const LoopSample& s);
   void Commit();
 
  private:
-  static constexpr std::size_t kMaxNumberBytes = 25;  // "-2.2250738585072014e-308" plus one
+  static constexpr std::size_t kMaxNumberBytes = kMaxGeneralChars;
   static constexpr std::size_t kColumns = 23;
   static constexpr std::size_t kMaxRowBytes = kColumns * (kMaxNumberBytes + 1);
-  static constexpr std::size_t kBufferBytes = 1 << 18;
+  static constexpr std::size_t kBufferBytes = 1 << 15;  // small: fresh pages are expensive
+  void StartBuffer();
   void Flush();
   AtomicOutputFile file_;
+  int digits_;
   std::vector<char> buffer_;
   std::size_t used_{0};
 };

@@ -225,6 +225,9 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
     c.log_interval_s = o.Number("log_interval_s", 1.0);
     o.Require(c.log_interval_s == 0.0 || (c.log_interval_s > 0.0 && c.StepsPerLogSample() > 0), "log_interval_s",
               "must be 0 (no logs) or a positive whole multiple of step_s");
+    c.log_digits = o.Integer("log_digits", 9);
+    o.Require(c.log_digits >= 1 && c.log_digits <= 17, "log_digits",
+              "must be 1 to 17 significant digits (17 reads back to the same double)");
     o.RejectUnknownKeys();
   }
 

@@ -94,6 +94,7 @@ struct ScenarioConfig {
   double duration_s{12000.0};
   double step_s{0.5};
   double log_interval_s{1.0};          ///< output.log_interval_s; 0 = no per-loop CSV
+  int log_digits{9};                   ///< output.log_digits: significant digits in the CSV logs (17 = lossless)
   OrbitConfig orbit;
   SpacecraftConfig spacecraft;
   ControllerConfig controller;

@@ -120,5 +120,46 @@ TEST(ClosedLoop, SameConfigGivesByteIdenticalOutputs) {
   fs::remove_all(base);
 }
 
+// The CSV logs carry output.log_digits significant digits: 17 reproduce every double exactly, the
+// default 9 are within half a unit of the ninth digit (relative 5e-9). Truth: the samples the same
+// deterministic run hands to an in-memory sink; the columns compared need no unit conversion.
+TEST(ClosedLoop, LogsCarryTheConfiguredDigits) {
+  const fs::path base = fs::temp_directory_path() / ("magsim_digits_" + std::to_string(::getpid()));
+  for (const int digits : {17, 9}) {
+    const ScenarioConfig c = Short({"output.log_interval_s=5", "output.log_digits=" + std::to_string(digits)});
+    std::vector<LoopSample> expected;
+    RunClosedLoop(c, [&](std::size_t loop, const LoopSample& x) {
+      if (loop == 1) expected.push_back(x);  // the dipole loop
+    });
+    RunAndWrite(c, base.string());
+    std::istringstream csv(ReadFile(base / "dipole.csv"));
+    std::string line;
+    std::getline(csv, line);
+    ASSERT_EQ(line + "\n", LoopCsvHeader());
+    std::size_t row = 0;
+    for (; std::getline(csv, line); ++row) {
+      ASSERT_LT(row, expected.size());
+      std::vector<double> cols;
+      std::istringstream fields(line);
+      for (std::string f; std::getline(fields, f, ',');) cols.push_back(std::strtod(f.c_str(), nullptr));
+      ASSERT_EQ(cols.size(), 23u) << line;
+      const LoopSample& e = expected[row];
+      // time_s, Tc_x_Nm (column 7), T_z_Nm (12), m_x_Am2 (13), h_wheel_Nms (16)
+      const double truth[] = {e.time_s, e.T_commanded_B_Nm.x(), e.T_applied_B_Nm.z(), e.m_B_Am2.x(),
+                              e.wheel_momentum_Nms};
+      const double logged[] = {cols[0], cols[7], cols[12], cols[13], cols[16]};
+      for (int k = 0; k < 5; ++k) {
+        if (digits == 17) {
+          EXPECT_EQ(logged[k], truth[k]) << "row " << row << " column " << k;
+        } else {
+          EXPECT_LE(std::fabs(logged[k] - truth[k]), 5e-9 * std::fabs(truth[k])) << "row " << row << " column " << k;
+        }
+      }
+    }
+    EXPECT_EQ(row, expected.size());
+  }
+  fs::remove_all(base);
+}
+
 }  // namespace
 }  // namespace magsim

@@ -144,6 +144,18 @@ TEST_F(ConfigFile, SetOverridesReachTheConfiguration) {
   EXPECT_DOUBLE_EQ(c.orbit.raan_rad, 45.0 * kDegToRad);
 }
 
+TEST_F(ConfigFile, LogDigitsDefaultAndRange) {
+  EXPECT_EQ(LoadScenarioConfig(Write(kMinimal)).log_digits, 9);
+  EXPECT_EQ(LoadScenarioConfig(Write(kMinimal), {"output.log_digits=17"}).log_digits, 17);
+  std::string msg = ErrorOf(kMinimal + "output:\n  log_digits: 18\n");
+  EXPECT_NE(msg.find(path_ + ":18:15: output.log_digits = 18: must be 1 to 17 significant digits"), std::string::npos)
+      << msg;
+  msg = ErrorOf(kMinimal, {"output.log_digits=0"});
+  EXPECT_NE(msg.find("--set output.log_digits=0: output.log_digits = 0: must be 1 to 17"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal, {"output.log_digits=9.5"});
+  EXPECT_NE(msg.find("output.log_digits = 9.5: must be an integer"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigFile, BadSetValueNamesTheFlag) {
   std::string msg = ErrorOf(kMinimal, {"orbit.altitude_km=abc"});
   EXPECT_NE(msg.find("--set orbit.altitude_km=abc: orbit.altitude_km = abc: must be a number"), std::string::npos)
