@@ -68,6 +68,9 @@ void BM_LoopCsvWriter(benchmark::State& state) {
   });
   const auto path = std::filesystem::temp_directory_path() / ("magsim_bench_" + std::to_string(::getpid()) + ".csv");
   for (auto _ : state) {
+    state.PauseTiming();  // a new file each time: replacing the old one would be timed too
+    std::filesystem::remove(path);
+    state.ResumeTiming();
     magsim::LoopCsvWriter writer(path.string(), static_cast<int>(state.range(0)));
     for (const auto& x : samples) writer.Write(x);
     writer.Commit();

@@ -65,7 +65,8 @@ loops:
   - {name: igrf, actuation: allocation, model: {model: IGRF12, kind: reference}}
 
 output:
-  log_interval_s: 1
+  log_interval_s: 1              # one CSV row per loop per second
+  log_digits: 9                  # significant digits in the CSV (17 = lossless, ~3x slower to write)
 
 metrics:
   settling_band_deg: 0.1         # settling time: last exit from |error| ≤ 0.1° on every axis

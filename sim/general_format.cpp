@@ -54,9 +54,8 @@ std::uint64_t EightDigitBytes(std::uint32_t n) {
 
 constexpr std::uint64_t kAsciiZeros = 0x3030303030303030ULL;
 
-}  // namespace
-
-char* FormatGeneral(char* first, double value, int digits) {
+/// FormatGeneral; inline here so that FormatGeneralRow's loop carries no call per number.
+inline char* FormatOne(char* first, double value, int digits) {
   if (digits < 1 || digits > kMaxFastDigits) return ExactFormat(first, value, digits);
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
   char* p = first;
@@ -73,7 +72,13 @@ char* FormatGeneral(char* first, double value, int digits) {
   // subnormals fall outside the table's range.
   const int e2 = static_cast<int>((bits >> 52) & 0x7ff) - 1023;
   int x = (e2 * 78913) >> 18;
-  if (x < kMinFastExponent || x > kMaxFastExponent) return ExactFormat(first, value, digits);
+  if (x < kMinFastExponent || x > kMaxFastExponent) {
+    if (std::isnan(value)) {  // "nan" or "-nan", as glibc prints it; common in the ideal loop's log
+      std::memcpy(p, "nan", 3);
+      return p + 3;
+    }
+    return ExactFormat(first, value, digits);
+  }
   x += a >= kPow10[x + 1 - kMinFastExponent] ? 1 : 0;
   const int shift = digits - 1 - x;
   if (shift > kMaxExactShift || -shift > kMaxExactShift) return ExactFormat(first, value, digits);
@@ -122,6 +127,21 @@ char* FormatGeneral(char* first, double value, int digits) {
   p[1] = x < 0 ? '-' : '+';
   std::memcpy(p + 2, kDigitPairs + 2 * (x < 0 ? -x : x), 2);
   return p + 4;
+}
+
+}  // namespace
+
+char* FormatGeneral(char* first, double value, int digits) { return FormatOne(first, value, digits); }
+
+char* FormatGeneralRow(char* first, std::span<const double> values, int digits) {
+  char* p = first;
+  for (double v : values) {
+    p = FormatOne(p, v, digits);
+    *p++ = ',';
+  }
+  if (!values.empty()) --p;  // the last separator becomes the line end
+  *p++ = '\n';
+  return p;
 }
 
 }  // namespace magsim

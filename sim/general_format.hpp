@@ -11,6 +11,8 @@
 /// single rounded product (ties and near-ties, magnitudes beyond 1e±22 of the digits, infinities,
 /// NaN, more than 9 digits) goes to std::to_chars(general, digits), which is exact.
 /// tests/sim/general_format_test.cpp checks every precision against snprintf.
+#include <span>
+
 namespace magsim {
 
 /// Longest text FormatGeneral can produce: sign, 17 digits, point, "e-308".
@@ -20,5 +22,9 @@ inline constexpr int kMaxGeneralChars = 1 + 17 + 1 + 5;
 /// character. The caller provides kMaxGeneralChars bytes: bytes after the returned end may have
 /// been overwritten (the fast path stores whole words).
 char* FormatGeneral(char* first, double value, int digits);
+
+/// One CSV line: the values through FormatGeneral, separated by commas, ended by a newline. The
+/// caller provides values.size() · (kMaxGeneralChars + 1) + 1 bytes at `first`; returns the end.
+char* FormatGeneralRow(char* first, std::span<const double> values, int digits);
 
 }  // namespace magsim

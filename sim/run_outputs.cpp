@@ -69,13 +69,8 @@ void LoopCsvWriter::Write(const LoopSample& s) {
   // writer thread's whole job, and appends cost as much as the formatting.
   if (buffer_.empty()) StartBuffer();
   if (used_ + kMaxRowBytes > buffer_.size()) Flush();
-  char* p = buffer_.data() + used_;
-  for (double v : values) {
-    p = FormatGeneral(p, v, digits_);
-    *p++ = ',';
-  }
-  p[-1] = '\n';
-  used_ = static_cast<std::size_t>(p - buffer_.data());
+  char* end = FormatGeneralRow(buffer_.data() + used_, values, digits_);
+  used_ = static_cast<std::size_t>(end - buffer_.data());
 }
 
 void LoopCsvWriter::Flush() {

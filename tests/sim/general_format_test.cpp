@@ -12,6 +12,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace magsim {
 namespace {
@@ -56,6 +57,19 @@ TEST(GeneralFormat, SpecialValuesAndStyleBoundaries) {
   EXPECT_EQ(Ours(21345.678912345, 9), "21345.6789");
   EXPECT_EQ(Ours(1.2345e-7, 9), "1.2345e-07");
   EXPECT_EQ(Ours(1e9, 9), "1e+09");
+}
+
+// A CSV line is the same numbers joined by commas, ended by a newline.
+TEST(GeneralFormat, RowJoinsTheNumbers) {
+  const std::vector<double> values = {0.0, -1.5, std::nan(""), 21345.678912345, -1.2345e-7, 1e300};
+  std::string expected;
+  for (double v : values) expected += Libc(v, 9) + ",";
+  expected.back() = '\n';
+  std::vector<char> buf(values.size() * (kMaxGeneralChars + 1) + 1);
+  char* end = FormatGeneralRow(buf.data(), values, 9);
+  EXPECT_EQ(std::string(buf.data(), end), expected);
+  end = FormatGeneralRow(buf.data(), {}, 9);
+  EXPECT_EQ(std::string(buf.data(), end), "\n");
 }
 
 // Neighbours of every power of ten, where the exponent estimate and the carry into the next
