@@ -44,13 +44,26 @@ AsyncLoopLogs::AsyncLoopLogs(const std::vector<std::string>& paths, int digits) 
 
 AsyncLoopLogs::~AsyncLoopLogs() { Stop(); }
 
-void AsyncLoopLogs::Stop() {
+void AsyncLoopLogs::RequestClose() {
   {
     std::lock_guard lock(mutex_);
     closing_ = true;
   }
   writer_wake_.notify_one();
+}
+
+void AsyncLoopLogs::Stop() {
+  RequestClose();
   if (writer_.joinable()) writer_.join();
+}
+
+void AsyncLoopLogs::Close() {
+  if (closing_requested_) return;
+  for (std::size_t i = 0; i < staging_.size(); ++i) {
+    if (!staging_[i].empty()) Push(i);
+  }
+  closing_requested_ = true;
+  RequestClose();
 }
 
 void AsyncLoopLogs::Write(std::size_t loop, const LoopSample& sample) {
@@ -126,9 +139,7 @@ void AsyncLoopLogs::WriterMain() {
 }
 
 void AsyncLoopLogs::Finish() {
-  for (std::size_t i = 0; i < staging_.size(); ++i) {
-    if (!staging_[i].empty()) Push(i);
-  }
+  Close();
   Stop();
   if (error_) std::rethrow_exception(error_);
   for (auto& w : writers_) w->Commit();

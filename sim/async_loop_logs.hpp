@@ -32,7 +32,10 @@ class AsyncLoopLogs {
   AsyncLoopLogs& operator=(const AsyncLoopLogs&) = delete;
 
   void Write(std::size_t loop, const LoopSample& sample);
-  /// Drains the queue, joins the writer and commits every file; rethrows a writer error.
+  /// Hands over the last samples and lets the writer drain without waiting for it, so the caller
+  /// can do other work meanwhile. No Write() after this.
+  void Close();
+  /// Close(), then waits for the writer and commits every file; rethrows a writer error.
   void Finish();
 
  private:
@@ -43,11 +46,12 @@ class AsyncLoopLogs {
   };
   static constexpr std::size_t kChunkSamples = 64;     // 12 KB
   static constexpr std::size_t kMaxQueuedChunks = 32;  // the producer waits beyond this
-  static constexpr std::chrono::microseconds kPollPeriod{500};  // the writer's wake-up period
+  static constexpr std::chrono::microseconds kPollPeriod{250};  // the writer's wake-up period
 
   void Push(std::size_t loop);
   Samples TakeFreeBuffer();  // with the lock held
   void WriterMain();
+  void RequestClose();
   void Stop();
 
   std::vector<std::unique_ptr<LoopCsvWriter>> writers_;
@@ -57,6 +61,7 @@ class AsyncLoopLogs {
   std::vector<Chunk> queue_;
   std::vector<Samples> free_buffers_;  // emptied chunks handed back by the writer, reused
   bool producer_waiting_{false}, closing_{false};
+  bool closing_requested_{false};  // Close() was called (simulation thread only)
   std::exception_ptr error_;
   int simulation_cpu_{-1};  // where the constructing (simulation) thread ran
   std::thread writer_;

@@ -33,13 +33,15 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   }
   RunSummary summary = RunClosedLoop(config, sink);
 
-  // Everything is complete: only now do the files appear under their names.
-  if (logs) logs->Finish();
-  std::vector<std::string> written = log_paths;
+  // The summaries are written while the log writer drains its last samples; then, everything
+  // being complete, the files appear under their names.
+  if (logs) logs->Close();
   AtomicOutputFile json((fs::path(directory) / "summary.json").string());
   WriteSummaryJson(config, summary, json.stream());
   AtomicOutputFile csv((fs::path(directory) / "summary.csv").string());
   WriteSummaryCsv(summary, csv.stream());
+  if (logs) logs->Finish();
+  std::vector<std::string> written = log_paths;
   json.Commit();
   csv.Commit();
   written.push_back(json.path());
