@@ -99,7 +99,8 @@ void AddRunSubcommand(CLI::App& app) {
   cmd->add_option("--output", o->output, "Output directory (default results/runs/<config-name>/)");
   cmd->add_flag("--quiet", o->quiet, "Do not print the effort table");
   cmd->footer(
-      "Writes <loop>.csv logs (at output.log_interval_s), summary.json and summary.csv. Each file\n"
+      "Writes <loop>.csv logs (a row every output.log_interval_s, numbers with output.log_digits\n"
+      "significant digits: 9 by default, 17 = lossless), summary.json and summary.csv. Each file\n"
       "appears only when complete. The penalty is 100 (E_dipole - E_igrf) / E_igrf.");
   cmd->callback([o] {
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
