@@ -95,15 +95,21 @@ void AsyncLoopLogs::Push(std::size_t loop) {
   }
   queue_.push_back({loop, std::move(staging_[loop])});
   staging_[loop] = TakeFreeBuffer();
+  simulation_cpu_ = CurrentCpu();  // for the writer's placement check
   // No notification: the writer polls (see WriterMain).
 }
 
 void AsyncLoopLogs::WriterMain() {
-  // A new thread often starts on its creator's CPU and may stay there for a whole run, halving the
-  // simulation's speed (measured: 45 ms instead of 27 ms in 2 of 6 runs); start it elsewhere.
-  MoveOffCpu(simulation_cpu_);
   std::unique_lock lock(mutex_);
   while (true) {
+    // Sharing a CPU with the simulation halves its speed (measured: a new thread often starts on
+    // its creator's CPU and stayed there in 2 of 6 runs, 45 ms instead of 27 ms), so the writer
+    // moves off the simulation's CPU at start and whenever it finds itself there again.
+    if (const int cpu = simulation_cpu_; cpu >= 0 && CurrentCpu() == cpu) {
+      lock.unlock();
+      MoveOffCpu(cpu);
+      lock.lock();
+    }
     // The writer wakes itself on a timer instead of being woken per chunk: a wake-up from the
     // simulation thread is a system call and an interrupt to the other core, a few µs each on the
     // CI machine kind, and they added ~10 % to a logged run. The queue holds more than one period.

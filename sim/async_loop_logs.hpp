@@ -63,7 +63,7 @@ class AsyncLoopLogs {
   bool producer_waiting_{false}, closing_{false};
   bool closing_requested_{false};  // Close() was called (simulation thread only)
   std::exception_ptr error_;
-  int simulation_cpu_{-1};  // where the constructing (simulation) thread ran
+  int simulation_cpu_{-1};  // where the simulation thread ran at its last Push (or construction)
   std::thread writer_;
 };
 
