@@ -58,11 +58,10 @@ void AsyncLoopLogs::Stop() {
 }
 
 void AsyncLoopLogs::Close() {
-  if (closing_requested_) return;
+  // Every Push leaves its staging buffer empty, so a second Close() pushes nothing.
   for (std::size_t i = 0; i < staging_.size(); ++i) {
     if (!staging_[i].empty()) Push(i);
   }
-  closing_requested_ = true;
   RequestClose();
 }
 

@@ -61,7 +61,6 @@ class AsyncLoopLogs {
   std::vector<Chunk> queue_;
   std::vector<Samples> free_buffers_;  // emptied chunks handed back by the writer, reused
   bool producer_waiting_{false}, closing_{false};
-  bool closing_requested_{false};  // Close() was called (simulation thread only)
   std::exception_ptr error_;
   int simulation_cpu_{-1};  // where the simulation thread ran at its last Push (or construction)
   std::thread writer_;

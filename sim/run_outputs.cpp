@@ -1,6 +1,5 @@
 #include "run_outputs.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstring>
 

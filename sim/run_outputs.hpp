@@ -27,9 +27,8 @@ class LoopCsvWriter {
   void Commit();
 
  private:
-  static constexpr std::size_t kMaxNumberBytes = kMaxGeneralChars;
   static constexpr std::size_t kColumns = 23;
-  static constexpr std::size_t kMaxRowBytes = kColumns * (kMaxNumberBytes + 1) + 1;
+  static constexpr std::size_t kMaxRowBytes = kColumns * (kMaxGeneralChars + 1) + 1;  // FormatGeneralRow's room
   static constexpr std::size_t kBufferBytes = 1 << 15;  // small: fresh pages are expensive
   void StartBuffer();
   void Flush();
