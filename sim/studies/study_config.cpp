@@ -19,18 +19,24 @@ StudyFieldConfig ReadStudyField(YamlReader& r, const std::string& default_model,
   } catch (const InputError&) {
     r.Fail("epoch", "expected a UTC ISO-8601 time such as 2016-01-01T00:00:00Z");
   }
+  c.models = LoadStudyModels(r, c.model_name, data_dir, DecimalYear(c.epoch), "epoch");
+  return c;
+}
+
+std::shared_ptr<const ModelSet> LoadStudyModels(YamlReader& r, const std::string& model_name,
+                                                const std::string& data_dir, double decimal_year,
+                                                const std::string& time_key) {
   std::shared_ptr<const CoefficientModel> file;
   try {
-    file = LoadModel(c.model_name, data_dir);
+    file = LoadModel(model_name, data_dir);
   } catch (const InputError& e) {
     r.Fail("model", e.what());
   }
   try {
-    c.models = std::make_shared<const ModelSet>(file, DecimalYear(c.epoch));
+    return std::make_shared<const ModelSet>(file, decimal_year);
   } catch (const InputError& e) {
-    r.Fail("epoch", e.what());
+    r.Fail(time_key, e.what());
   }
-  return c;
 }
 
 std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from, double to, double step,

@@ -23,6 +23,13 @@ struct StudyFieldConfig {
 /// outside the model's validity window.
 StudyFieldConfig ReadStudyField(YamlReader& r, const std::string& default_model, const std::string& default_epoch);
 
+/// Loads the coefficient file `model_name` (searched as LoadModel does, `data_dir` first) and its
+/// coefficients at `decimal_year`. A file that cannot be found or read fails at key `model`; a
+/// time outside the model's validity window fails at `time_key`.
+std::shared_ptr<const ModelSet> LoadStudyModels(YamlReader& r, const std::string& model_name,
+                                                const std::string& data_dir, double decimal_year,
+                                                const std::string& time_key);
+
 /// A sweep `key: {from: A, to: B, step: S}` in the key's unit; the values A, A+S, …, B (B − A must
 /// be a whole number of steps). Each value must lie in [lower, upper]; at most max_count values.
 std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from, double to, double step,

@@ -9,8 +9,6 @@
 #include <vector>
 
 #include "fieldmodels/constants.hpp"
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/model_catalog.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/studies/studies.hpp"
 #include "sim/studies/study_config.hpp"
@@ -38,18 +36,7 @@ Case ReadCase(YamlReader& e) {
   e.Require(ok, "name", "must be a word of letters, digits and _ (it names the CSV files)");
   c.model_name = e.RequiredString("model");
   c.decimal_year = ReadBounded(e, "epoch_decimal_year", 2005.16, 1900.0, 2100.0);
-  const std::string data_dir = e.String("data_dir", "");
-  std::shared_ptr<const CoefficientModel> file;
-  try {
-    file = LoadModel(c.model_name, data_dir);
-  } catch (const InputError& err) {
-    e.Fail("model", err.what());
-  }
-  try {
-    c.models = std::make_shared<const ModelSet>(file, c.decimal_year);
-  } catch (const InputError& err) {
-    e.Fail("epoch_decimal_year", err.what());
-  }
+  c.models = LoadStudyModels(e, c.model_name, e.String("data_dir", ""), c.decimal_year, "epoch_decimal_year");
   e.RejectUnknownKeys();
   return c;
 }
