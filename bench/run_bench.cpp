@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "fieldmodels/constants.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/general_format.hpp"
 #include "sim/run_command.hpp"
@@ -60,12 +59,18 @@ void BM_PaperManeuverSamplesOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperManeuverSamplesOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_LoopCsvWriter(benchmark::State& state) {
+// The dipole loop's 12 000 samples of the paper maneuver at 1 Hz, as the logs receive them.
+std::vector<magsim::LoopSample> DipoleLoopSamples() {
   const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, {"output.log_interval_s=1"});
   std::vector<magsim::LoopSample> samples;
   magsim::RunClosedLoop(config, [&](std::size_t loop, const magsim::LoopSample& x) {
-    if (loop == 1) samples.push_back(x);  // the dipole loop
+    if (config.loops[loop].name == "dipole") samples.push_back(x);
   });
+  return samples;
+}
+
+void BM_LoopCsvWriter(benchmark::State& state) {
+  const std::vector<magsim::LoopSample> samples = DipoleLoopSamples();
   const auto path = std::filesystem::temp_directory_path() / ("magsim_bench_" + std::to_string(::getpid()) + ".csv");
   for (auto _ : state) {
     state.PauseTiming();  // a new file each time: replacing the old one would be timed too
@@ -76,29 +81,21 @@ void BM_LoopCsvWriter(benchmark::State& state) {
     writer.Commit();
   }
   std::filesystem::remove(path);
-  state.counters["ns_per_number"] = benchmark::Counter(23.0 * static_cast<double>(samples.size()) * state.iterations(),
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_number"] =
+      benchmark::Counter(static_cast<double>(magsim::kLoopCsvColumns * samples.size()) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_LoopCsvWriter)->Arg(9)->Arg(17)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-
-
-// One loop's logged values (the dipole loop at 1 Hz) formatted into memory: std::to_chars shortest
-// round trip (/0, what the logs used before), FormatGeneral with 9 digits (/1, the default) and
-// snprintf("%.9g") (/2, the same text through the C library).
+// Every number of the dipole loop's log (LoopCsvValues of each sample) formatted into memory:
+// std::to_chars shortest round trip (/0, what the logs used before), FormatGeneral with 9 digits
+// (/1, the default) and snprintf("%.9g") (/2, the same text through the C library).
 void BM_FormatLogValues(benchmark::State& state) {
-  const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, {"output.log_interval_s=1"});
   std::vector<double> values;
-  magsim::RunClosedLoop(config, [&](std::size_t loop, const magsim::LoopSample& x) {
-    if (loop != 1) return;
-    for (double v : {x.time_s, x.attitude_rad[0] * magsim::kRadToDeg, x.attitude_rad[1] * magsim::kRadToDeg,
-                     x.attitude_rad[2] * magsim::kRadToDeg, x.w_BI_B_rad_s.x() * magsim::kRadToDeg,
-                     x.T_commanded_B_Nm.x(), x.T_applied_B_Nm.z(), x.m_B_Am2.x(), x.tau_wheel_Nm,
-                     x.wheel_momentum_Nms, x.B_model_B_T.y() * magsim::kNanoteslaPerTesla,
-                     x.B_true_B_T.z() * magsim::kNanoteslaPerTesla}) {
-      values.push_back(v);
-    }
-  });
+  for (const magsim::LoopSample& x : DipoleLoopSamples()) {
+    const auto row = magsim::LoopCsvValues(x);
+    values.insert(values.end(), row.begin(), row.end());
+  }
   std::vector<char> text(values.size() * (magsim::kMaxGeneralChars + 1));
   for (auto _ : state) {
     char* p = text.data();

@@ -3,7 +3,7 @@
 /// printf("%.*g", digits, value) prints it (round to nearest, ties to even; trailing zeros and a
 /// bare decimal point removed; fixed notation when −4 ≤ exponent < digits, else d.ddde±XX).
 ///
-/// Why not std::to_chars: its shortest round-trip form costs ~2.3× as much per number
+/// Why not std::to_chars: its shortest round-trip form costs ~2× as much per number
 /// (BM_FormatLogValues), and at 1 Hz for three loops the text of the logs was more work than the
 /// simulation itself (issue 3). Here, for up to 9 digits, the common case is one multiplication or
 /// division by an exact power of ten, a rounding whose correctness is checked, and the digits made

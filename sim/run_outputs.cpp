@@ -29,6 +29,32 @@ std::string LoopCsvHeader() {
          "Bmodel_x_nT,Bmodel_y_nT,Bmodel_z_nT,Btrue_x_nT,Btrue_y_nT,Btrue_z_nT\n";
 }
 
+std::array<double, kLoopCsvColumns> LoopCsvValues(const LoopSample& s) {
+  return {s.time_s,
+          s.attitude_rad[0] * kRadToDeg,
+          s.attitude_rad[1] * kRadToDeg,
+          s.attitude_rad[2] * kRadToDeg,
+          s.w_BI_B_rad_s.x() * kRadToDeg,
+          s.w_BI_B_rad_s.y() * kRadToDeg,
+          s.w_BI_B_rad_s.z() * kRadToDeg,
+          s.T_commanded_B_Nm.x(),
+          s.T_commanded_B_Nm.y(),
+          s.T_commanded_B_Nm.z(),
+          s.T_applied_B_Nm.x(),
+          s.T_applied_B_Nm.y(),
+          s.T_applied_B_Nm.z(),
+          s.m_B_Am2.x(),
+          s.m_B_Am2.z(),
+          s.tau_wheel_Nm,
+          s.wheel_momentum_Nms,
+          s.B_model_B_T.x() * kNanoteslaPerTesla,
+          s.B_model_B_T.y() * kNanoteslaPerTesla,
+          s.B_model_B_T.z() * kNanoteslaPerTesla,
+          s.B_true_B_T.x() * kNanoteslaPerTesla,
+          s.B_true_B_T.y() * kNanoteslaPerTesla,
+          s.B_true_B_T.z() * kNanoteslaPerTesla};
+}
+
 LoopCsvWriter::LoopCsvWriter(const std::string& path, int digits) : file_(path), digits_(digits) {}
 
 void LoopCsvWriter::StartBuffer() {
@@ -41,29 +67,7 @@ void LoopCsvWriter::StartBuffer() {
 }
 
 void LoopCsvWriter::Write(const LoopSample& s) {
-  const double values[] = {s.time_s,
-                           s.attitude_rad[0] * kRadToDeg,
-                           s.attitude_rad[1] * kRadToDeg,
-                           s.attitude_rad[2] * kRadToDeg,
-                           s.w_BI_B_rad_s.x() * kRadToDeg,
-                           s.w_BI_B_rad_s.y() * kRadToDeg,
-                           s.w_BI_B_rad_s.z() * kRadToDeg,
-                           s.T_commanded_B_Nm.x(),
-                           s.T_commanded_B_Nm.y(),
-                           s.T_commanded_B_Nm.z(),
-                           s.T_applied_B_Nm.x(),
-                           s.T_applied_B_Nm.y(),
-                           s.T_applied_B_Nm.z(),
-                           s.m_B_Am2.x(),
-                           s.m_B_Am2.z(),
-                           s.tau_wheel_Nm,
-                           s.wheel_momentum_Nms,
-                           s.B_model_B_T.x() * kNanoteslaPerTesla,
-                           s.B_model_B_T.y() * kNanoteslaPerTesla,
-                           s.B_model_B_T.z() * kNanoteslaPerTesla,
-                           s.B_true_B_T.x() * kNanoteslaPerTesla,
-                           s.B_true_B_T.y() * kNanoteslaPerTesla,
-                           s.B_true_B_T.z() * kNanoteslaPerTesla};
+  const std::array<double, kLoopCsvColumns> values = LoopCsvValues(s);
   // Formatted straight into the byte buffer (no std::string appends): the text of the logs is the
   // writer thread's whole job, and appends cost as much as the formatting.
   if (buffer_.empty()) StartBuffer();

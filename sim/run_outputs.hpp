@@ -1,6 +1,7 @@
 #pragma once
 /// Writers for the files of one run: per-loop CSV logs (streamed, headers with units), summary.json
 /// (metrics, penalties and the resolved scenario) and summary.csv (one line per loop).
+#include <array>
 #include <cmath>
 #include <memory>
 #include <ostream>
@@ -17,6 +18,11 @@ namespace magsim {
 /// Header of a loop CSV: column names with units.
 std::string LoopCsvHeader();
 
+inline constexpr std::size_t kLoopCsvColumns = 23;
+
+/// One row of a loop CSV in the header's order and units (degrees, nT; the rest SI).
+std::array<double, kLoopCsvColumns> LoopCsvValues(const LoopSample& s);
+
 /// Streams LoopSample rows into an atomic file, each number with `digits` significant digits as
 /// printf("%.*g") prints it (17 digits read back to the same double), formatting into a byte
 /// buffer that is written in large blocks.
@@ -27,8 +33,7 @@ class LoopCsvWriter {
   void Commit();
 
  private:
-  static constexpr std::size_t kColumns = 23;
-  static constexpr std::size_t kMaxRowBytes = kColumns * (kMaxGeneralChars + 1) + 1;  // FormatGeneralRow's room
+  static constexpr std::size_t kMaxRowBytes = kLoopCsvColumns * (kMaxGeneralChars + 1) + 1;  // FormatGeneralRow's room
   static constexpr std::size_t kBufferBytes = 1 << 15;  // small: fresh pages are expensive
   void StartBuffer();
   void Flush();
