@@ -36,7 +36,7 @@ def save(fig, directory, name):
     print("wrote", path)
 
 
-def table2(d, s):
+def table2_verification(d, s):
     t = read_csv(os.path.join(d, "table2.csv"))
     labels, values = [], {}
     for i, model in enumerate(t["model"]):
@@ -246,9 +246,8 @@ def degree_cost(d, s):
     save(fig, d, "degree_cost.png")
 
 
-PLOTS = {f.__name__: f for f in [table2, models_along_orbit, inclination_sweep, altitude_sweep, altitude_inclination,
+PLOTS = {f.__name__: f for f in [table2_verification, models_along_orbit, inclination_sweep, altitude_sweep, altitude_inclination,
                                  linear_vs_nonlinear, maneuver, truncation, degree_cost]}
-PLOTS["table2_verification"] = table2
 
 
 def main(argv):

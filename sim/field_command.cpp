@@ -164,7 +164,7 @@ int RunRecommendDegree(const RecommendDegreeOptions& o, std::ostream& out) {
   const UtcTime epoch = ParseUtcIso8601(o.epoch, "--epoch");
   const ModelSet models(LoadModel(o.model, o.data_dir), DecimalYear(epoch));
   const OrbitTrackSpec spec{o.altitude_km * 1000.0, o.inclination_deg * kDegToRad, o.raan_deg * kDegToRad, 0.0, epoch};
-  const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+  const double period_s = OrbitPeriod_s(spec);
   const OrbitTrack track =
       SampleOrbitTrack(spec, UniformTimes(o.step_s, static_cast<std::size_t>(std::ceil(o.orbits * period_s / o.step_s))));
   const int full = models.model().max_degree();

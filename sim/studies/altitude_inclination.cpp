@@ -35,7 +35,7 @@ void RunAltitudeInclination(StudyRun& run) {
     for (double h_km : altitudes_km) {
       for (double i_deg : inclinations_deg) {
         const OrbitTrackSpec spec{h_km * 1000.0, i_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
-        const double t = f * SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+        const double t = f * OrbitPeriod_s(spec);
         const OrbitTrack track = SampleOrbitTrack(spec, std::vector<double>{t});
         const double ref = PaperModelAlongTrack_O(PaperModel::kReference, *field.models, track)[0].norm();
         const double sd = PaperModelAlongTrack_O(PaperModel::kSimplifiedDipole, *field.models, track)[0].norm();

@@ -30,17 +30,18 @@ void RunAltitudeSweep(StudyRun& run) {
   std::vector<std::vector<double>> mean_error(std::size(kPaperModels));
   for (double h_km : altitudes_km) {
     const OrbitTrackSpec spec{h_km * 1000.0, inclination_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
-    const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+    const double period_s = OrbitPeriod_s(spec);
     const OrbitTrack track = SampleOrbitTrack(spec, UniformTimes(period_s / samples_per_orbit, count));
-    const auto B_ref = PaperModelAlongTrack_O(PaperModel::kReference, *field.models, track);
+    std::vector<std::vector<Eigen::Vector3d>> B;
+    for (PaperModel m : kPaperModels) B.push_back(PaperModelAlongTrack_O(m, *field.models, track));
+    const std::vector<Eigen::Vector3d>& B_ref = B.back();  // kPaperModels ends with the reference
     std::vector<CsvCell> row = {h_km};
     for (std::size_t i = 0; i < std::size(kPaperModels); ++i) {
-      const auto B = PaperModelAlongTrack_O(kPaperModels[i], *field.models, track);
       double total = 0.0;
-      for (const auto& b : B) total += b.norm();
-      const MeanMax e = MeanAndMax(RelativeIntensityErrorPercent(B, B_ref));
+      for (const auto& b : B[i]) total += b.norm();
+      const MeanMax e = MeanAndMax(RelativeIntensityErrorPercent(B[i], B_ref));
       mean_error[i].push_back(e.mean);
-      row.insert(row.end(), {total / static_cast<double>(B.size()) * kNanoteslaPerTesla, e.mean, e.max});
+      row.insert(row.end(), {total / static_cast<double>(B[i].size()) * kNanoteslaPerTesla, e.mean, e.max});
     }
     table.AddRow(row);
   }

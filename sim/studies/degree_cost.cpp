@@ -46,7 +46,7 @@ void RunDegreeCost(StudyRun& run) {
   r.RejectUnknownKeys();
 
   const OrbitTrackSpec spec{altitude_km * 1000.0, inclination_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
-  const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+  const double period_s = OrbitPeriod_s(spec);
   const OrbitTrack track =
       SampleOrbitTrack(spec, UniformTimes(step_s, static_cast<std::size_t>(std::ceil(orbits * period_s / step_s))));
   const std::vector<int> degrees(degree_values.begin(), degree_values.end());

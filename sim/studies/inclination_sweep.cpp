@@ -30,15 +30,16 @@ void RunInclinationSweep(StudyRun& run) {
   std::size_t samples = 0;
   for (double inc_deg : inclinations_deg) {
     OrbitTrackSpec spec{altitude_km * 1000.0, inc_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
-    const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+    const double period_s = OrbitPeriod_s(spec);
     const OrbitTrack track =
         SampleOrbitTrack(spec, UniformTimes(step_s, static_cast<std::size_t>(std::ceil(orbits * period_s / step_s))));
     samples = track.size();
-    const auto B_ref = PaperModelAlongTrack_O(PaperModel::kReference, *field.models, track);
+    std::vector<std::vector<Eigen::Vector3d>> B;
+    for (PaperModel m : kPaperModels) B.push_back(PaperModelAlongTrack_O(m, *field.models, track));
+    const std::vector<Eigen::Vector3d>& B_ref = B.back();  // kPaperModels ends with the reference
     std::vector<CsvCell> row = {inc_deg};
     for (std::size_t i = 0; i < std::size(kPaperModels); ++i) {
-      const MeanMax s = MeanAndMax(RelativeIntensityErrorPercent(
-          PaperModelAlongTrack_O(kPaperModels[i], *field.models, track), B_ref));
+      const MeanMax s = MeanAndMax(RelativeIntensityErrorPercent(B[i], B_ref));
       stats[i].push_back(s);
       row.emplace_back(s.mean);
       row.emplace_back(s.max);

@@ -41,7 +41,7 @@ void RunLinearVsNonlinear(StudyRun& run) {
   r.RejectUnknownKeys();
 
   const OrbitTrackSpec spec{altitude_km * 1000.0, inclination_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
-  const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+  const double period_s = OrbitPeriod_s(spec);
   const OrbitTrack track = SampleOrbitTrack(spec, UniformTimes(period_s / samples, static_cast<std::size_t>(samples)));
   const std::vector<Eigen::Vector3d> B_O = PaperModelAlongTrack_O(PaperModel::kReference, *field.models, track);
 

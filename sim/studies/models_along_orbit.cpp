@@ -34,7 +34,7 @@ void RunModelsAlongOrbit(StudyRun& run) {
   run.results.BeginArray("orbits");
   for (double inc_deg : inclinations_deg) {
     const OrbitTrackSpec spec{altitude_km * 1000.0, inc_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
-    const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+    const double period_s = OrbitPeriod_s(spec);
     const OrbitTrack track =
         SampleOrbitTrack(spec, UniformTimes(step_s, static_cast<std::size_t>(std::ceil(orbits * period_s / step_s)) + 1));
     std::vector<std::vector<Eigen::Vector3d>> B;

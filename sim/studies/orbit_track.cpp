@@ -13,16 +13,26 @@
 
 namespace magsim {
 
-double OrbitTrack::period_s() const { return 2.0 * kPi / mean_motion_rad_s; }
+namespace {
 
-OrbitTrack SampleOrbitTrack(const OrbitTrackSpec& spec, std::span<const double> times_s) {
+double OrbitRadius_m(const OrbitTrackSpec& spec) {
   if (!(spec.altitude_m >= 0.0) || !std::isfinite(spec.altitude_m)) {
     throw InputError("orbit track: altitude = " + std::to_string(spec.altitude_m) + " m: must be ≥ 0 and finite");
   }
+  return kOrbitReferenceRadius_m + spec.altitude_m;
+}
+
+double MeanMotion_rad_s(double radius_m) { return std::sqrt(kEarthMu_m3_s2 / (radius_m * radius_m * radius_m)); }
+
+}  // namespace
+
+double OrbitPeriod_s(const OrbitTrackSpec& spec) { return 2.0 * kPi / MeanMotion_rad_s(OrbitRadius_m(spec)); }
+
+OrbitTrack SampleOrbitTrack(const OrbitTrackSpec& spec, std::span<const double> times_s) {
   OrbitTrack t;
   t.spec = spec;
-  t.radius_m = kOrbitReferenceRadius_m + spec.altitude_m;
-  t.mean_motion_rad_s = std::sqrt(kEarthMu_m3_s2 / (t.radius_m * t.radius_m * t.radius_m));
+  t.radius_m = OrbitRadius_m(spec);
+  t.mean_motion_rad_s = MeanMotion_rad_s(t.radius_m);
   const Eigen::Matrix3d R_IP = R3(-spec.raan_rad) * R1(-spec.inclination_rad);  // orbit plane → I
   const std::size_t n = times_s.size();
   t.time_s.assign(times_s.begin(), times_s.end());

@@ -40,11 +40,13 @@ struct OrbitTrack {
   std::vector<Eigen::Matrix3d> R_IE;      ///< ECEF → inertial frame I
 
   std::size_t size() const { return time_s.size(); }
-  double period_s() const;
 };
 
 /// Throws InputError for a negative or non-finite altitude.
 OrbitTrack SampleOrbitTrack(const OrbitTrackSpec& spec, std::span<const double> times_s);
+
+/// The period 2π/n of the spec's orbit [s]; throws as SampleOrbitTrack does.
+double OrbitPeriod_s(const OrbitTrackSpec& spec);
 
 /// `count` samples t = k·step_s, k = 0 … count − 1.
 std::vector<double> UniformTimes(double step_s, std::size_t count);
@@ -55,6 +57,8 @@ inline constexpr PaperModel kPaperModels[] = {PaperModel::kSimplifiedDipole, Pap
                                               PaperModel::kDipole,           PaperModel::kQuadrupole,
                                               PaperModel::kOctupole,         PaperModel::kSedecimupole,
                                               PaperModel::kReference};
+// The studies take the reference as the last entry (B.back()).
+static_assert(kPaperModels[std::size(kPaperModels) - 1] == PaperModel::kReference);
 /// CSV/JSON name: simplified_dipole, centered_dipole, dipole, quadrupole, octupole, sedecimupole, reference.
 std::string PaperModelName(PaperModel model);
 

@@ -86,7 +86,7 @@ void RunTruncation(StudyRun& run) {
   for (const Case& c : cases) {
     const OrbitTrackSpec spec{altitude_km * 1000.0, inclination_deg * kDegToRad, raan_deg * kDegToRad, 0.0,
                               UtcFromDecimalYear(c.decimal_year)};
-    const double period_s = SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+    const double period_s = OrbitPeriod_s(spec);
     for (const Sampling& s : samplings) {
       const OrbitTrack track =
           SampleOrbitTrack(spec, UniformTimes(s.step_s, static_cast<std::size_t>(std::ceil(orbits * period_s / s.step_s)) + 1));
@@ -120,12 +120,13 @@ void RunTruncation(StudyRun& run) {
         }
         const double k = kNanoteslaPerTesla;
         const double worst_abs = std::max(-lo, hi);
-        stats.AddRow({c.name, c.model_name, c.decimal_year, s.step_s, static_cast<int>(track.size()), n,
-                      StandardDeviation(dx) * k, StandardDeviation(dy) * k, StandardDeviation(dz) * k, lo * k, hi * k,
-                      worst_abs * k, worst_pct, worst_vec * k, tmin * k, tmax * k});
+        const double std_x = StandardDeviation(dx) * k, std_y = StandardDeviation(dy) * k,
+                     std_z = StandardDeviation(dz) * k;
+        stats.AddRow({c.name, c.model_name, c.decimal_year, s.step_s, static_cast<int>(track.size()), n, std_x, std_y,
+                      std_z, lo * k, hi * k, worst_abs * k, worst_pct, worst_vec * k, tmin * k, tmax * k});
         run.results.BeginObject();
         run.results.Integer("degree", n);
-        run.results.Numbers("std_dB_I_nT", {StandardDeviation(dx) * k, StandardDeviation(dy) * k, StandardDeviation(dz) * k});
+        run.results.Numbers("std_dB_I_nT", {std_x, std_y, std_z});
         run.results.Number("min_amplitude_diff_nT", lo * k);
         run.results.Number("max_amplitude_diff_nT", hi * k);
         run.results.Number("max_amplitude_error_percent", worst_pct);

@@ -1,8 +1,9 @@
 #pragma once
 /// Truncation error of a spherical-harmonic model along an orbit track: the field of degree N
 /// against the same coefficients at a higher "truth" degree (the papers' accuracy-vs-cost trade,
-/// Navabi & Barati Section 5, Filipski & Varatharajoo Section 5). Used by the `degree_cost` and
-/// `truncation` studies and by `magsim field --recommend-degree`.
+/// Navabi & Barati Section 5, Filipski & Varatharajoo Section 5). Used by the `degree_cost` study
+/// and by `magsim field --recommend-degree`; the `truncation` study needs signed amplitude
+/// differences, per-axis deviations and per-sample series, and computes them itself.
 #include <span>
 #include <vector>
 

@@ -88,7 +88,7 @@ TEST(LinearVsNonlinearStudy, IntensityIndexFollowsTheSkewMatrixClosedForm) {
   const auto field = magsim::LoadModel("IGRF12");
   const magsim::ModelSet models(field, magsim::DecimalYear(magsim::ParseUtcIso8601("2016-01-01T00:00:00Z")));
   const magsim::OrbitTrackSpec spec{500e3, 0.0, 0.0, 0.0, magsim::ParseUtcIso8601("2016-01-01T00:00:00Z")};
-  const double period = magsim::SampleOrbitTrack(spec, std::vector<double>{0.0}).period_s();
+  const double period = magsim::OrbitPeriod_s(spec);
   const auto track = magsim::SampleOrbitTrack(spec, magsim::UniformTimes(period / 50, 50));
   const auto B_O = magsim::PaperModelAlongTrack_O(magsim::PaperModel::kReference, models, track);
   for (int i = 0; i < 4; ++i) {
