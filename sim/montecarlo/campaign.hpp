@@ -41,7 +41,6 @@ class CampaignSession {
 
   /// Runs of this shard not yet in the journal, ascending.
   const std::vector<long long>& pending() const { return pending_; }
-  long long shard_runs() const { return shard_runs_; }
   long long already_done() const { return shard_runs_ - static_cast<long long>(pending_.size()); }
 
   /// Executes one run (thread-safe; no shared state).
@@ -50,7 +49,6 @@ class CampaignSession {
   void Record(long long index, const std::string& row);
   /// Writes runs.csv, summary.json and histogram.csv; every run of the shard must be recorded.
   void Finish();
-  double elapsed_s() const { return progress_.elapsed_s(); }
 
  private:
   const CampaignSpec& spec_;

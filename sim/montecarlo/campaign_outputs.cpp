@@ -114,12 +114,12 @@ void WriteCampaignOutputs(const CampaignInfo& info, const std::string& header,
   csv.stream() << header << '\n';
   for (const auto& [index, row] : rows) csv.stream() << row << '\n';
 
-  std::vector<std::size_t> all, penalty_rows, converged_rows;
+  std::vector<RowClass> classes;  // per row, reused by the groups below
+  std::vector<std::size_t> penalty_rows, converged_rows;
   std::map<std::string, long long> status_counts, excluded;
   long long simulated = 0, dipole_failed = 0, igrf_failed = 0;
   for (std::size_t r = 0; r < t.size(); ++r) {
-    const RowClass c = Classify(t, r);
-    all.push_back(r);
+    const RowClass c = classes.emplace_back(Classify(t, r));
     ++status_counts[t.Get(r, "status")];
     if (c.penalty_ok) penalty_rows.push_back(r);
     else ++excluded[t.Get(r, "status")];
@@ -183,7 +183,7 @@ void WriteCampaignOutputs(const CampaignInfo& info, const std::string& header,
       long long ran = 0, failed = 0, igrf = 0;
       std::vector<std::size_t> ok_rows;
       for (std::size_t r : members[label]) {
-        const RowClass c = Classify(t, r);
+        const RowClass& c = classes[r];
         ran += c.simulated;
         failed += c.dipole_failed;
         igrf += c.igrf_failed;

@@ -213,14 +213,6 @@ std::vector<std::vector<std::string>> Probes(const Dispersion& d) {
   return {};
 }
 
-std::string ReadFileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string OverrideKey(const std::string& flag) { return flag.substr(0, flag.find('=')); }
 
 }  // namespace
@@ -239,6 +231,14 @@ std::vector<std::string> CampaignSpec::GroupColumns() const {
     if (d.kind == DispersionKind::kChoice || d.kind == DispersionKind::kGrid) names.push_back(d.name);
   }
   return names;
+}
+
+std::string ReadFileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 std::string HashHex(const std::string& text) {
@@ -310,11 +310,14 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
     }
   }
 
+  std::vector<std::vector<std::vector<std::string>>> probes;  // per dispersion, its probe overrides
+  for (const auto& d : spec.dispersions) probes.push_back(Probes(d));
+
   // Fixed overrides and dispersions must not fight over a key: which one won would be an accident
   // of ordering.
   std::set<std::string> dispersed;
-  for (const auto& d : spec.dispersions) {
-    for (const auto& probe : Probes(d)) {
+  for (const auto& dispersion_probes : probes) {
+    for (const auto& probe : dispersion_probes) {
       for (const auto& o : probe) dispersed.insert(OverrideKey(o));
     }
   }
@@ -327,8 +330,6 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   // Validate: the base with the fixed overrides and the first probe of every dispersion (a dispersion
   // may supply a key the base needs, e.g. inclination_deg once sun_synchronous is false), then each
   // probe of each dispersion on top of the others' first probes.
-  std::vector<std::vector<std::vector<std::string>>> probes;
-  for (const auto& d : spec.dispersions) probes.push_back(Probes(d));
   const auto sets_with = [&](std::size_t replaced, const std::vector<std::string>& probe) {
     std::vector<std::string> sets = spec.fixed_overrides;
     for (std::size_t j = 0; j < probes.size(); ++j) {

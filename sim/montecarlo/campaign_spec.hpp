@@ -56,6 +56,9 @@ struct CampaignSpec {
 CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::string>& cli_overrides = {},
                               std::optional<long long> runs = std::nullopt);
 
+/// The whole file as bytes. Throws InputError when it cannot be opened.
+std::string ReadFileText(const std::string& path);
+
 /// 64-bit FNV-1a, as 16 hex digits (fingerprints and journal line checks; not cryptographic).
 std::string HashHex(const std::string& text);
 

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
@@ -40,10 +39,7 @@ Journal::Journal(std::string path, const std::string& fingerprint, const std::st
   }
   std::uintmax_t keep_bytes = 0;
   if (exists) {
-    std::ifstream in(path_, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    const std::string text = s.str();
+    const std::string text = ReadFileText(path_);
     std::size_t pos = 0;
     int line_no = 0;
     while (pos < text.size()) {
