@@ -161,9 +161,11 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
       cmd.time_s = e.Number("time_s", 0.0);
       e.Require(cmd.time_s >= 0.0 && cmd.time_s > previous, "time_s", "must be ≥ 0 and increase from entry to entry");
       previous = cmd.time_s;
-      cmd.angles_rad = {e.Number("roll_deg", 0.0) * kDegToRad, e.Number("pitch_deg", 0.0) * kDegToRad,
-                        e.Number("yaw_deg", 0.0) * kDegToRad};
-      for (double a : cmd.angles_rad) e.Require(std::fabs(a) < kPi / 2, "roll_deg", "angles must be within ±90°");
+      const char* angle_keys[] = {"roll_deg", "pitch_deg", "yaw_deg"};
+      for (int i = 0; i < 3; ++i) {
+        cmd.angles_rad[i] = e.Number(angle_keys[i], 0.0) * kDegToRad;
+        e.Require(std::fabs(cmd.angles_rad[i]) < kPi / 2, angle_keys[i], "angles must be within ±90°");
+      }
       e.RejectUnknownKeys();
       c.commands.push_back(cmd);
     }

@@ -144,6 +144,12 @@ TEST_F(ConfigFile, SetOverridesReachTheConfiguration) {
   EXPECT_DOUBLE_EQ(c.orbit.raan_rad, 45.0 * kDegToRad);
 }
 
+TEST_F(ConfigFile, CommandAngleOutOfRangeNamesItsOwnKey) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "yaw_deg: -3", "yaw_deg: -95"));
+  EXPECT_NE(msg.find(":12:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("commands[0].yaw_deg = -95: angles must be within ±90°"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigFile, LogDigitsDefaultAndRange) {
   EXPECT_EQ(LoadScenarioConfig(Write(kMinimal)).log_digits, 9);
   EXPECT_EQ(LoadScenarioConfig(Write(kMinimal), {"output.log_digits=17"}).log_digits, 17);
