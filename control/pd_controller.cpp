@@ -19,8 +19,7 @@ void CheckGains(const PdGains& g, const char* axis) {
 
 }  // namespace
 
-DiscretePdController::DiscretePdController(const std::array<PdGains, 3>& gains_xyz, double sample_period_s)
-    : gains_(gains_xyz), sample_period_s_(sample_period_s) {
+DiscretePdController::DiscretePdController(const std::array<PdGains, 3>& gains_xyz, double sample_period_s) {
   if (!(sample_period_s > 0.0) || !std::isfinite(sample_period_s)) {
     throw InputError("controller sample_period_s = " + std::to_string(sample_period_s) + ": must be > 0 and finite");
   }

@@ -41,12 +41,7 @@ class DiscretePdController {
   /// Filter state x[k+1] from e[k] and x[k].
   PdState Update(const Eigen::Vector3d& error_rad, const PdState& state) const;
 
-  double sample_period_s() const { return sample_period_s_; }
-  const std::array<PdGains, 3>& gains() const { return gains_; }
-
  private:
-  std::array<PdGains, 3> gains_;
-  double sample_period_s_;
   Eigen::Vector3d P_Nm_rad_;            ///< P_i [N·m/rad]
   Eigen::Vector3d PDN_Nm_rad_;          ///< P_i D_i N_i [N·m/rad]
   Eigen::Vector3d filter_fraction_;     ///< 1 − exp(−N_i Ts) [-]

@@ -11,7 +11,6 @@ inline constexpr double kWgs84SemiMajorAxis_m = 6378137.0;          ///< WGS-84 
 inline constexpr double kWgs84Flattening = 1.0 / 298.257223563;      ///< WGS-84 f [-]
 inline constexpr double kGeomagneticReferenceRadius_m = 6371200.0;   ///< a_ref of IGRF/WMM [m]
 inline constexpr double kEarthMu_m3_s2 = 3.986004418e14;             ///< μ⊕ [m³/s²]
-inline constexpr double kEarthRotationRate_rad_s = 7.2921150e-5;     ///< ω⊕ [rad/s]
 inline constexpr double kEarthJ2 = 1.08262668e-3;                    ///< J2 [-]
 /// Circular orbit radius = kOrbitReferenceRadius_m + altitude (the papers' "500 km orbit").
 inline constexpr double kOrbitReferenceRadius_m = kWgs84SemiMajorAxis_m;

@@ -309,7 +309,6 @@ SphericalHarmonicField::SphericalHarmonicField(const GaussCoefficients& coeffici
     : degree_(degree) {
   assert(degree >= 1 && degree <= coefficients.degree && degree <= kMaxDegree);
   Tables& tb = tables_;
-  tb.degree = degree;
   const int size = (degree + 1) * kRowStride;
   for (auto* v : {&tb.g, &tb.h, &tb.alpha, &tb.beta, &tb.g_n, &tb.h_n, &tb.g_c, &tb.h_c}) {
     v->assign(size, 0.0);

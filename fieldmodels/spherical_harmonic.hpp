@@ -53,7 +53,6 @@ class SphericalHarmonicField {
 
   /// Tables indexed by n·kRowStride + m (a row n is contiguous in m, padded with zeros).
   struct Tables {
-    int degree{0};
     std::vector<double> g, h;          // [T]
     std::vector<double> alpha, beta;   // Q_n^m = α t Q_{n−1}^m − β Q_{n−2}^m  (m < n)
     std::vector<double> g_n, h_n;      // n·g, n·h [T]

@@ -31,7 +31,6 @@ Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a
 
 // Per-loop state and bookkeeping.
 struct Loop {
-  const LoopConfig* config{nullptr};
   int model_index{-1};  // into the shared model list; -1 for the ideal loop
   RigidBodyState body;
   PdState pd;
@@ -94,7 +93,6 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
   std::vector<Loop> loops(c.loops.size());
   for (std::size_t i = 0; i < c.loops.size(); ++i) {
     Loop& L = loops[i];
-    L.config = &c.loops[i];
     L.metrics.name = c.loops[i].name;
     if (c.loops[i].ideal) {
       L.metrics.model_label = "ideal (T_c applied directly)";

@@ -46,7 +46,7 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   csv.Commit();
   written.push_back(json.path());
   written.push_back(csv.path());
-  if (outputs) *outputs = {directory, written};
+  if (outputs) outputs->files = written;
   return summary;
 }
 

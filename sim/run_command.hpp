@@ -14,7 +14,6 @@
 namespace magsim {
 
 struct RunOutputs {
-  std::string directory;
   std::vector<std::string> files;  ///< written, in order
 };
 

@@ -124,9 +124,9 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
   c.source_file = path;
   c.name = std::filesystem::path(path).stem().string();
 
-  c.epoch_text = r.RequiredString("epoch");
+  const std::string epoch_text = r.RequiredString("epoch");
   try {
-    c.epoch = ParseUtcIso8601(c.epoch_text, "epoch");
+    c.epoch = ParseUtcIso8601(epoch_text, "epoch");
   } catch (const InputError&) {
     r.Fail("epoch", "expected a UTC ISO-8601 time such as 2016-01-01T00:00:00Z");
   }

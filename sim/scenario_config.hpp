@@ -90,7 +90,6 @@ struct ScenarioConfig {
   std::string name;                    ///< configuration file stem
   std::string source_file;
   UtcTime epoch;
-  std::string epoch_text;
   double duration_s{12000.0};
   double step_s{0.5};
   double log_interval_s{1.0};          ///< output.log_interval_s; 0 = no per-loop CSV
