@@ -36,6 +36,14 @@ void AtomicOutputFile::Commit() {
   committed_ = true;
 }
 
+void CreateOutputDirectory(const std::string& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec || !std::filesystem::is_directory(directory)) {
+    throw InputError("--output " + directory + ": cannot create the output directory (" + ec.message() + ")");
+  }
+}
+
 std::string FormatDouble(double value) {
   char buf[32];
   const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);

@@ -27,6 +27,10 @@ class AtomicOutputFile {
   bool committed_{false};
 };
 
+/// Creates `directory` and its parents if needed (the target of `--output`). Throws InputError
+/// naming the flag, the directory and the system's reason.
+void CreateOutputDirectory(const std::string& directory);
+
 /// Shortest text that reads back as exactly the same double (std::to_chars).
 std::string FormatDouble(double value);
 

@@ -10,17 +10,14 @@
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
 #include "sim/async_loop_logs.hpp"
+#include "sim/atomic_file.hpp"
 #include "sim/run_outputs.hpp"
 
 namespace magsim {
 namespace fs = std::filesystem;
 
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs) {
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec || !fs::is_directory(directory)) {
-    throw InputError("--output " + directory + ": cannot create the output directory (" + ec.message() + ")");
-  }
+  CreateOutputDirectory(directory);
   std::vector<std::string> log_paths;
   if (config.log_interval_s > 0) {
     for (const auto& loop : config.loops) log_paths.push_back((fs::path(directory) / (loop.name + ".csv")).string());

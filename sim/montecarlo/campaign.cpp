@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "fieldmodels/input_error.hpp"
+#include "sim/atomic_file.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"
 
@@ -18,11 +19,7 @@ namespace fs = std::filesystem;
 
 fs::path PrepareDirectory(const std::string& dir) {
   if (dir.empty()) throw InputError("--output: required (the campaign directory)");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw InputError("--output " + dir + ": cannot create the output directory (" + ec.message() + ")");
-  }
+  CreateOutputDirectory(dir);
   return dir;
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fieldmodels/input_error.hpp"
+#include "sim/atomic_file.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"
 
@@ -50,9 +51,7 @@ void MergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
     throw InputError("mc merge: the inputs hold " + std::to_string(rows.size()) + " of " + std::to_string(info.runs) +
                      " runs (first missing: run " + std::to_string(first_missing) + "); merge every shard");
   }
-  std::error_code ec;
-  fs::create_directories(output, ec);
-  if (ec || !fs::is_directory(output)) throw InputError("--output " + output + ": cannot create the directory");
+  CreateOutputDirectory(output);
   WriteCampaignOutputs(info, header, rows, output);
 }
 

@@ -49,11 +49,7 @@ std::vector<std::string> StudyOutput::FileNames() const {
 }
 
 void StudyOutput::Commit(const std::string& directory) {
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec || !fs::is_directory(directory)) {
-    throw InputError("--output " + directory + ": cannot create the output directory (" + ec.message() + ")");
-  }
+  CreateOutputDirectory(directory);
   // Open every temporary first so that a write error leaves none of the targets replaced.
   std::vector<std::unique_ptr<AtomicOutputFile>> files;
   for (const auto& t : tables_) {
