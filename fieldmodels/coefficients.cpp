@@ -13,13 +13,6 @@ GaussCoefficients::GaussCoefficients(int max_degree)
       g_nT(TriangularIndex(max_degree + 1, 0), 0.0),
       h_nT(TriangularIndex(max_degree + 1, 0), 0.0) {}
 
-GaussCoefficients GaussCoefficients::Truncated(int new_degree) const {
-  GaussCoefficients out(std::min(new_degree, degree));
-  std::copy_n(g_nT.begin(), out.g_nT.size(), out.g_nT.begin());
-  std::copy_n(h_nT.begin(), out.h_nT.size(), out.h_nT.begin());
-  return out;
-}
-
 CoefficientModel CoefficientModel::FromEpochs(std::string name, std::string source_path,
                                               std::vector<double> epochs_year, std::vector<GaussCoefficients> sets) {
   CoefficientModel m;

@@ -25,8 +25,6 @@ struct GaussCoefficients {
   explicit GaussCoefficients(int max_degree = 0);
   double g(int n, int m) const { return g_nT[TriangularIndex(n, m)]; }
   double h(int n, int m) const { return h_nT[TriangularIndex(n, m)]; }
-  /// Copy keeping degrees ≤ degree (the truncated expansion).
-  GaussCoefficients Truncated(int degree) const;
 };
 
 /// What to do with a time outside the model's validity window.

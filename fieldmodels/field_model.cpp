@@ -63,7 +63,8 @@ GeomagneticField::GeomagneticField(std::shared_ptr<const CoefficientModel> model
 
 void GeomagneticField::SetDecimalYear(double decimal_year) {
   if (evaluator_ && decimal_year == decimal_year_) return;
-  GaussCoefficients c = model_->At(decimal_year, policy_).Truncated(degree_);
+  // The evaluator reads degrees ≤ degree_ only, so the full set needs no truncated copy.
+  GaussCoefficients c = model_->At(decimal_year, policy_);
   if (kind_ == FieldKind::kCenteredDipole) {
     c.g_nT[TriangularIndex(1, 1)] = 0.0;
     c.h_nT[TriangularIndex(1, 1)] = 0.0;
