@@ -49,6 +49,7 @@ CircularOrbit::CircularOrbit(const CircularOrbitParameters& p) : parameters_(p) 
   if (!std::isfinite(p.inclination_rad) || !std::isfinite(p.raan_rad) || !std::isfinite(p.arg_latitude_rad)) {
     throw InputError("CircularOrbit: inclination_rad, raan_rad and arg_latitude_rad must be finite");
   }
+  R1_minus_inclination_ = R1(-p.inclination_rad);
   radius_m_ = kWgs84SemiMajorAxis_m + p.altitude_m;
   mean_motion_rad_s_ = MeanMotion_rad_s(radius_m_);
   raan_rate_rad_s_ = p.j2_raan_drift ? J2RaanRatePerCosInclination_rad_s(radius_m_) * std::cos(p.inclination_rad) : 0.0;
@@ -59,7 +60,7 @@ CircularOrbit::State CircularOrbit::At(double t_s) const {
   s.arg_latitude_rad = parameters_.arg_latitude_rad + mean_motion_rad_s_ * t_s;
   s.raan_rad = parameters_.raan_rad + raan_rate_rad_s_ * t_s;
   // R_IP: node-aligned orbit-plane frame P (x = ascending node, z = orbit normal) → I.
-  const Eigen::Matrix3d R_IP = R3(-s.raan_rad) * R1(-parameters_.inclination_rad);
+  const Eigen::Matrix3d R_IP = R3(-s.raan_rad) * R1_minus_inclination_;
   const double cu = std::cos(s.arg_latitude_rad), su = std::sin(s.arg_latitude_rad);
   s.r_I_m = R_IP * Eigen::Vector3d(cu, su, 0.0) * radius_m_;
   // In-plane motion plus the plane's rotation about z_I at Ω̇, so that v = dr/dt exactly.

@@ -42,12 +42,12 @@ class CircularOrbit {
   double mean_motion_rad_s() const { return mean_motion_rad_s_; }
   /// Ω̇ [rad/s]: the J2 secular rate when j2_raan_drift, else 0.
   double raan_rate_rad_s() const { return raan_rate_rad_s_; }
-  const CircularOrbitParameters& parameters() const { return parameters_; }
 
   State At(double t_s) const;
 
  private:
   CircularOrbitParameters parameters_;
+  Eigen::Matrix3d R1_minus_inclination_;  ///< R1(−i), constant: computed once, not per At()
   double radius_m_;
   double mean_motion_rad_s_;
   double raan_rate_rad_s_;

@@ -53,8 +53,6 @@ class RigidBodyPlant {
   /// Total angular momentum H = R_IB (I w + h_w ŷ) in I [N·m·s]; conserved when T_ext = 0.
   Eigen::Vector3d AngularMomentum_I_Nms(const RigidBodyState& state) const;
 
-  const Eigen::Matrix3d& inertia_kgm2() const { return inertia_kgm2_; }
-
  private:
   Eigen::Matrix3d inertia_kgm2_;
   Eigen::Matrix3d inverse_inertia_1_kgm2_;  ///< I⁻¹, computed once [1/(kg·m²)]

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <optional>
 
 #include "control/allocation.hpp"
 #include "control/pd_controller.hpp"

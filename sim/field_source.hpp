@@ -3,7 +3,6 @@
 /// spherical-harmonic model (evaluated in ECEF, rotated by GMST) or the simplified dipole of paper
 /// Eq. 15 (defined in the orbital frame). Coefficients are interpolated once, at the scenario epoch:
 /// over a run of hours the secular variation changes the field by < 0.01 nT.
-#include <memory>
 #include <optional>
 #include <string>
 
