@@ -5,7 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
+#include <functional>
 #include <vector>
 
 #include "fieldmodels/constants.hpp"
@@ -45,9 +45,14 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return cells;
 }
 
+/// The input header, which is also the output's first four columns.
+std::string InputHeader(bool geodetic) {
+  return geodetic ? "decimal_year,latitude_deg,longitude_deg,altitude_km" : "decimal_year,latitude_deg,longitude_deg,radius_km";
+}
+
 std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodetic) {
-  const std::string expected =
-      geodetic ? "decimal_year,latitude_deg,longitude_deg,altitude_km" : "decimal_year,latitude_deg,longitude_deg,radius_km";
+  const std::string expected = InputHeader(geodetic);
+  const std::vector<std::string> column_names = SplitCsv(expected);
   std::string line;
   int line_number = 0;
   bool have_header = false;
@@ -70,13 +75,11 @@ std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodet
     }
     if (cells.size() != 4) fail("expected 4 comma-separated values, found " + std::to_string(cells.size()));
     double v[4];
-    static constexpr const char* kNames[4] = {"decimal_year", "latitude_deg", "longitude_deg", "altitude/radius"};
     for (int i = 0; i < 4; ++i) {
       const auto& c = cells[i];
       const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v[i]);
       if (c.empty() || ec != std::errc() || ptr != c.data() + c.size() || !std::isfinite(v[i])) {
-        fail(std::string(i == 3 ? expected.substr(expected.rfind(',') + 1) : kNames[i]) + " = \"" + c +
-             "\": not a finite number");
+        fail(column_names[i] + " = \"" + c + "\": not a finite number");
       }
     }
     if (v[1] < -90.0 || v[1] > 90.0) fail("latitude_deg = " + cells[1] + ": must be within [-90, 90]");
@@ -87,6 +90,18 @@ std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodet
   if (in.bad()) fail("read error");
   if (!have_header) throw InputError(name + ": empty input (expected the header line \"" + expected + "\")");
   return rows;
+}
+
+/// `--output`: "-" is standard output; a path is written atomically (nothing appears if `fill` throws).
+void WriteOutput(const std::string& path, const std::function<void(std::ostream&)>& fill) {
+  if (path == "-") {
+    fill(std::cout);
+    std::cout.flush();
+    return;
+  }
+  AtomicOutputFile out(path);
+  fill(out.stream());
+  out.Commit();
 }
 
 }  // namespace
@@ -124,9 +139,7 @@ void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::
     }
   }
 
-  out << (geodetic ? "decimal_year,latitude_deg,longitude_deg,altitude_km"
-                   : "decimal_year,latitude_deg,longitude_deg,radius_km")
-      << ",north_nT,east_nT,down_nT,horizontal_nT,total_nT,inclination_deg,declination_deg\n";
+  out << InputHeader(geodetic) << ",north_nT,east_nT,down_nT,horizontal_nT,total_nT,inclination_deg,declination_deg\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& row = rows[i];
     set_year(row);
@@ -229,15 +242,8 @@ void AddFieldSubcommand(CLI::App& app) {
       recommend->model = options->model;
       recommend->data_dir = options->data_dir;
       if (recommend->max_error_nT == 0.0) throw InputError("--recommend-degree needs --max-error-nT X (X > 0)");
-      std::ostringstream table;
-      const int degree = RunRecommendDegree(*recommend, table);
-      if (options->output == "-") {
-        std::cout << table.str();
-      } else {
-        AtomicOutputFile out(options->output);
-        out.stream() << table.str();
-        out.Commit();
-      }
+      int degree = 0;
+      WriteOutput(options->output, [&](std::ostream& out) { degree = RunRecommendDegree(*recommend, out); });
       std::cerr << "recommended degree: " << degree << " (lowest with max |B_N - B_full| <= "
                 << FormatDouble(recommend->max_error_nT) << " nT)\n";
       return;
@@ -251,14 +257,7 @@ void AddFieldSubcommand(CLI::App& app) {
       in = &file;
       input_name = options->input;
     }
-    if (options->output == "-") {
-      RunFieldCommand(*options, *in, input_name, std::cout);
-      std::cout.flush();
-      return;
-    }
-    AtomicOutputFile out(options->output);
-    RunFieldCommand(*options, *in, input_name, out.stream());
-    out.Commit();
+    WriteOutput(options->output, [&](std::ostream& out) { RunFieldCommand(*options, *in, input_name, out); });
   });
 }
 
