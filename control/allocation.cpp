@@ -5,13 +5,6 @@
 #include <Eigen/Cholesky>
 
 namespace magsim {
-namespace {
-
-// The fixed near-singular flag threshold of the least-squares allocator (same as Eq. 24's default).
-constexpr double kLeastSquaresSingularFraction = 1e-3;
-
-}  // namespace
-
 AllocationResult AllocateEq24(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B, double singular_fraction) {
   AllocationResult out;
   const double B_norm = B.norm();
@@ -40,7 +33,7 @@ AllocationResult AllocateLeastSquares(const Eigen::Vector3d& T_c, const Eigen::V
     out.near_singular = true;
     return out;
   }
-  out.near_singular = std::fabs(B.y()) < kLeastSquaresSingularFraction * B_norm;
+  out.near_singular = std::fabs(B.y()) < kDefaultSingularFraction * B_norm;
   // Solve in the unit field b = B/|B| with scaled dipoles m' = m |B| [N·m]: A(B) u = A(b) u' exactly,
   // and λ m² = regularization · m'². Without it the normal matrix mixes entries ~|B|² ≈ 1e-9 T² with 1
   // (the wheel column) and LDLT would lose digits to scaling.

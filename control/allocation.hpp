@@ -15,6 +15,10 @@ struct AllocationResult {
   bool near_singular{false};                         ///< |B_y| < fraction · |B|: the solution was regularised
 };
 
+/// |B_y| below this fraction of |B| counts as near-singular: Eq. 24's default threshold, and the
+/// least-squares allocator's fixed flag.
+inline constexpr double kDefaultSingularFraction = 1e-3;
+
 /// Paper Eq. 24 (docs/CONVENTIONS.md "Closed loop"), the exact inverse of A:
 ///   m_x = T_c,z / B_y,  m_z = −T_c,x / B_y,  τ_w = T_c,y + (B_x T_c,x + B_z T_c,z) / B_y.
 /// A is singular at B_y = 0 (the rods cannot make torque about B). When |B_y| < singular_fraction·|B|,
@@ -22,12 +26,13 @@ struct AllocationResult {
 /// torque then differs from T_c. |B| = 0 returns all zeros with near_singular.
 /// Precondition: singular_fraction > 0 (with 0, B_y = 0 would divide by zero); validate it on input.
 AllocationResult AllocateEq24(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
-                              double singular_fraction = 1e-3);
+                              double singular_fraction = kDefaultSingularFraction);
 
 /// Damped least squares: minimise |A u − T_c|² + λ (m_x² + m_z²), λ = regularization · |B|², by the
 /// 3×3 normal equations (LDLT). Equals Eq. 24 up to O(regularization · |B|² / B_y²) relative when
 /// B_y is not small; near B_y = 0 it degrades smoothly (bounded dipole) instead of blowing up.
-/// near_singular when |B_y| < 1e-3 |B|. |B| = 0: m = 0 and τ_w = T_c,y (the wheel still works).
+/// near_singular when |B_y| < kDefaultSingularFraction · |B| (fixed). |B| = 0: m = 0 and
+/// τ_w = T_c,y (the wheel still works).
 /// Precondition: regularization > 0 (≥ 0 works except exactly at B_y = 0, where A is rank 1).
 AllocationResult AllocateLeastSquares(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
                                       double regularization = 1e-6);

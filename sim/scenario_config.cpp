@@ -176,7 +176,7 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
   {
     YamlReader a = r.Section("allocation");
     c.allocation.method = a.Choice("method", "eq24", {"eq24", "least_squares"});
-    c.allocation.singular_fraction = a.Number("singular_fraction", 1e-3);
+    c.allocation.singular_fraction = a.Number("singular_fraction", kDefaultSingularFraction);
     c.allocation.regularization = a.Number("regularization", 1e-6);
     a.Require(c.allocation.singular_fraction > 0.0 && c.allocation.singular_fraction < 1.0, "singular_fraction",
               "must be in (0, 1)");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "control/allocation.hpp"
 #include "fieldmodels/time.hpp"
 
 namespace magsim {
@@ -57,7 +58,7 @@ struct ActuatorConfig {                // section `actuators`
 
 struct AllocationConfig {              // section `allocation`
   std::string method{"eq24"};          ///< eq24 | least_squares
-  double singular_fraction{1e-3};      ///< eq24: |B_y| below this fraction of |B| is near-singular [-]
+  double singular_fraction{kDefaultSingularFraction};      ///< eq24: |B_y| below this fraction of |B| is near-singular [-]
   double regularization{1e-6};         ///< least_squares: λ = regularization·|B|² [-]
 };
 
