@@ -1,10 +1,8 @@
 // Closed-loop runs: invariants of the three-loop simulation and byte-identical determinism.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "fieldmodels/constants.hpp"
@@ -12,23 +10,18 @@
 #include "sim/run_command.hpp"
 #include "sim/run_outputs.hpp"
 #include "sim/scenario_config.hpp"
+#include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {
 namespace {
 
 namespace fs = std::filesystem;
+using magsim_test::ReadText;
 const std::string kPaperConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
 
 ScenarioConfig Short(std::vector<std::string> sets) {
   sets.push_back("duration_s=600");
   return LoadScenarioConfig(kPaperConfig, sets);
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Invariant (paper Eq. 24 is the exact inverse of the torque map): when the allocation's model IS the
@@ -100,31 +93,32 @@ TEST(ClosedLoop, PenaltyDefinition) {
 // identical except its wall_time_s line.
 TEST(ClosedLoop, SameConfigGivesByteIdenticalOutputs) {
   const ScenarioConfig c = Short({"output.log_interval_s=5"});
-  const fs::path base = fs::temp_directory_path() / ("magsim_det_" + std::to_string(::getpid()));
+  const magsim_test::TempDir dir;
+  const fs::path& base = dir.path();
   RunAndWrite(c, (base / "a").string());
   RunAndWrite(c, (base / "b").string());
   for (const char* f : {"ideal.csv", "dipole.csv", "igrf.csv", "summary.csv"}) {
-    const std::string a = ReadFile(base / "a" / f);
+    const std::string a = ReadText((base / "a" / f).string());
     EXPECT_FALSE(a.empty()) << f;
-    EXPECT_EQ(a, ReadFile(base / "b" / f)) << f;
+    EXPECT_EQ(a, ReadText((base / "b" / f).string())) << f;
   }
   auto without_wall_time = [](std::string s) {
     const auto p = s.find("\"wall_time_s\"");
     return s.erase(p, s.find('\n', p) - p);
   };
-  EXPECT_EQ(without_wall_time(ReadFile(base / "a" / "summary.json")),
-            without_wall_time(ReadFile(base / "b" / "summary.json")));
+  EXPECT_EQ(without_wall_time(ReadText((base / "a" / "summary.json").string())),
+            without_wall_time(ReadText((base / "b" / "summary.json").string())));
   for (const auto& e : fs::directory_iterator(base / "a")) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "temporary file left: " << e.path();
   }
-  fs::remove_all(base);
 }
 
 // The CSV logs carry output.log_digits significant digits: 17 reproduce every double exactly, the
 // default 9 are within half a unit of the ninth digit (relative 5e-9). Truth: the samples the same
 // deterministic run hands to an in-memory sink; the columns compared need no unit conversion.
 TEST(ClosedLoop, LogsCarryTheConfiguredDigits) {
-  const fs::path base = fs::temp_directory_path() / ("magsim_digits_" + std::to_string(::getpid()));
+  const magsim_test::TempDir dir;
+  const fs::path& base = dir.path();
   for (const int digits : {17, 9}) {
     const ScenarioConfig c = Short({"output.log_interval_s=5", "output.log_digits=" + std::to_string(digits)});
     std::vector<LoopSample> expected;
@@ -132,7 +126,7 @@ TEST(ClosedLoop, LogsCarryTheConfiguredDigits) {
       if (loop == 1) expected.push_back(x);  // the dipole loop
     });
     RunAndWrite(c, base.string());
-    std::istringstream csv(ReadFile(base / "dipole.csv"));
+    std::istringstream csv(ReadText((base / "dipole.csv").string()));
     std::string line;
     std::getline(csv, line);
     ASSERT_EQ(line + "\n", LoopCsvHeader());
@@ -158,7 +152,6 @@ TEST(ClosedLoop, LogsCarryTheConfiguredDigits) {
     }
     EXPECT_EQ(row, expected.size());
   }
-  fs::remove_all(base);
 }
 
 }  // namespace

@@ -2,21 +2,17 @@
 // flag, the dotted key, the rule), and --set overrides reach the resolved configuration.
 // Truth source: the messages and rules are the documented interface (README "Configuration").
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
 #include "sim/scenario_config.hpp"
+#include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {
 namespace {
-
-namespace fs = std::filesystem;
 
 const std::string kPaperConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
 
@@ -41,14 +37,7 @@ const std::string kMinimal =
 
 class ConfigFile : public ::testing::Test {
  protected:
-  std::string Write(const std::string& text) {
-    static int counter = 0;
-    const fs::path dir = fs::temp_directory_path() / ("magsim_cfg_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const fs::path p = dir / ("case" + std::to_string(counter++) + ".yaml");
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  std::string Write(const std::string& text) { return dir_.Write("case" + std::to_string(counter_++) + ".yaml", text); }
   // The InputError message of loading `text` (with overrides), or "" if it loaded.
   std::string ErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
     path_ = Write(text);
@@ -65,6 +54,10 @@ class ConfigFile : public ::testing::Test {
     return text.replace(pos, from.size(), to);
   }
   std::string path_;
+
+ private:
+  magsim_test::TempDir dir_;  // removed with its files after each test
+  int counter_{0};
 };
 
 TEST_F(ConfigFile, MinimalConfigLoadsWithDocumentedDefaults) {
