@@ -20,13 +20,21 @@ constexpr std::array<std::pair<FieldKind, const char*>, 7> kKindNames = {{
 
 }  // namespace
 
+std::vector<std::string> FieldKindNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : kKindNames) names.emplace_back(entry.second);
+  return names;
+}
+
 FieldKind ParseFieldKind(const std::string& name, const std::string& what) {
   for (const auto& [kind, text] : kKindNames) {
     if (name == text) return kind;
   }
-  throw InputError(what + " = \"" + name +
-                   "\": unknown field model kind (expected reference, centered_dipole, dipole, quadrupole, "
-                   "octupole, sedecimupole or degree)");
+  std::string expected;  // "a, b, … or z"
+  for (std::size_t i = 0; i < kKindNames.size(); ++i) {
+    expected += (i == 0 ? "" : i + 1 == kKindNames.size() ? " or " : ", ") + std::string(kKindNames[i].second);
+  }
+  throw InputError(what + " = \"" + name + "\": unknown field model kind (expected " + expected + ")");
 }
 
 std::string FieldKindName(FieldKind kind) {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -23,6 +24,8 @@ enum class FieldKind { kReference, kCenteredDipole, kDipole, kQuadrupole, kOctup
 /// Parses the names above ("reference", "centered_dipole", …, "degree"); throws InputError naming `what`.
 FieldKind ParseFieldKind(const std::string& name, const std::string& what = "kind");
 std::string FieldKindName(FieldKind kind);
+/// Every kind's name, in FieldKind order.
+std::vector<std::string> FieldKindNames();
 
 /// Degree used by a kind; `degree` is only read for kDegree. Throws InputError if above the file's.
 int TruncationDegree(FieldKind kind, int degree, int file_max_degree);

@@ -27,12 +27,12 @@ std::array<double, 3> Radians(const std::array<double, 3>& deg) {
 FieldSpec ReadFieldSpec(YamlReader r, bool allow_simplified) {
   FieldSpec f;
   f.model = r.String("model", f.model);
-  std::vector<std::string> kinds = {"reference", "centered_dipole", "dipole", "quadrupole",
-                                    "octupole",  "sedecimupole",    "degree"};
+  std::vector<std::string> kinds = FieldKindNames();
   if (allow_simplified) kinds.push_back("simplified_dipole");
   f.kind = r.Choice("kind", f.kind, kinds);
   f.degree = r.Integer("degree", 0);
-  if (f.kind == "degree") r.Require(f.degree >= 1 && f.degree <= kMaxDegree, "degree", "must be between 1 and 16");
+  if (f.kind == "degree") r.Require(f.degree >= 1 && f.degree <= kMaxDegree, "degree",
+                                  "must be between 1 and " + std::to_string(kMaxDegree));
   if (f.kind != "degree" && r.Has("degree")) r.Fail("degree", "only allowed with kind: degree");
   r.RejectUnknownKeys();
   return f;
