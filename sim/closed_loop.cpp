@@ -67,18 +67,12 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
   const int control_ratio = c.StepsPerControlSample();
   const int log_ratio = sink ? c.StepsPerLogSample() : 0;
 
-  const CircularOrbit orbit({c.orbit.altitude_m, c.orbit.inclination_rad, c.orbit.raan_rad,
-                             c.orbit.arg_latitude_rad, c.orbit.j2_raan_drift});
+  const CircularOrbit orbit(c.orbit);
   const Eigen::Matrix3d inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
       c.spacecraft.inertia_kgm2.data()) * c.spacecraft.inertia_scale;
   const RigidBodyPlant plant(inertia);
-  std::array<PdGains, 3> gains;
-  for (int i = 0; i < 3; ++i) {
-    gains[i] = {c.controller.gains[i].P, c.controller.gains[i].D_s, c.controller.gains[i].N_rad_s};
-  }
-  const DiscretePdController controller(gains, dt * control_ratio);
-  const ActuatorLimits limits{c.actuators.max_rod_dipole_Am2, c.actuators.max_wheel_torque_Nm,
-                              c.actuators.max_wheel_momentum_Nms};
+  const DiscretePdController controller(c.controller.gains, dt * control_ratio);
+  const ActuatorLimits& limits = c.actuators;
   CheckActuatorLimits(limits);
   const bool derivative_on_measurement = c.controller.derivative_on == "measurement";
   const bool allocate_eq24 = c.allocation.method == "eq24";  // decided once, not per sample

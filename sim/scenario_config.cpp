@@ -38,8 +38,8 @@ FieldSpec ReadFieldSpec(YamlReader r, bool allow_simplified) {
   return f;
 }
 
-AxisGains ReadGains(YamlReader r) {
-  AxisGains g;
+PdGains ReadGains(YamlReader r) {
+  PdGains g;
   g.P = r.RequiredNumber("P");
   g.D_s = r.RequiredNumber("D_s");
   g.N_rad_s = r.Number("N_rad_s", 1.0);
@@ -92,7 +92,7 @@ void ReadSpacecraft(YamlReader r, SpacecraftConfig& s) {
   r.RejectUnknownKeys();
 }
 
-void ReadActuators(YamlReader r, ActuatorConfig& a) {
+void ReadActuators(YamlReader r, ActuatorLimits& a) {
   YamlReader rods = r.Section("rods");
   a.max_rod_dipole_Am2 = rods.Number("max_dipole_Am2", kUnlimited);
   rods.Require(a.max_rod_dipole_Am2 > 0.0, "max_dipole_Am2", "must be > 0 (.inf for no limit)");

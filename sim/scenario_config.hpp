@@ -8,19 +8,19 @@
 #include <vector>
 
 #include "control/allocation.hpp"
+#include "control/pd_controller.hpp"
+#include "dynamics/actuators.hpp"
+#include "dynamics/orbit.hpp"
 #include "fieldmodels/time.hpp"
 
 namespace magsim {
 
 inline constexpr double kUnlimited = std::numeric_limits<double>::infinity();
 
-struct OrbitConfig {                   // section `orbit`
-  double altitude_m{500e3};            ///< circular orbit height above the equatorial radius [m]
+/// Section `orbit`: the parameters of CircularOrbit (t = 0 at the epoch; inclination_rad is the
+/// resolved value when sun_synchronous) and how the inclination was chosen.
+struct OrbitConfig : CircularOrbitParameters {
   bool sun_synchronous{false};         ///< inclination from J2 instead of inclination_deg
-  double inclination_rad{0.0};         ///< [rad]; the resolved value when sun_synchronous
-  double raan_rad{0.0};                ///< RAAN at the epoch [rad]
-  double arg_latitude_rad{0.0};        ///< argument of latitude at the epoch [rad]
-  bool j2_raan_drift{false};           ///< secular J2 drift of the RAAN
 };
 
 struct SpacecraftConfig {              // section `spacecraft`
@@ -31,14 +31,8 @@ struct SpacecraftConfig {              // section `spacecraft`
   double initial_wheel_momentum_Nms{0.0};               ///< [N·m·s]
 };
 
-struct AxisGains {
-  double P{0.0};        ///< [N·m/rad]
-  double D_s{0.0};      ///< [s]
-  double N_rad_s{1.0};  ///< [1/s]
-};
-
 struct ControllerConfig {              // section `controller`
-  std::array<AxisGains, 3> gains{};    ///< roll, pitch, yaw
+  std::array<PdGains, 3> gains{};      ///< roll, pitch, yaw (keys P, D_s, N_rad_s)
   double control_period_s{0.0};        ///< 0 = the integration step; must be a multiple of it
   /// "measurement": the derivative path sees −(measured angle), so a command step gives no derivative
   /// kick; "error": the paper's C(s) on the error as drawn (kick P·D·N·Δcommand at each step).
@@ -48,12 +42,6 @@ struct ControllerConfig {              // section `controller`
 struct AttitudeCommand {               // one entry of `commands`
   double time_s{0.0};
   std::array<double, 3> angles_rad{0, 0, 0};  ///< roll, pitch, yaw of B relative to O [rad]
-};
-
-struct ActuatorConfig {                // section `actuators`
-  double max_rod_dipole_Am2{kUnlimited};      ///< actuators.rods.max_dipole_Am2 [A·m²]
-  double max_wheel_torque_Nm{kUnlimited};     ///< actuators.wheel.max_torque_Nm [N·m]
-  double max_wheel_momentum_Nms{kUnlimited};  ///< actuators.wheel.max_momentum_Nms [N·m·s]
 };
 
 struct AllocationConfig {              // section `allocation`
@@ -99,7 +87,7 @@ struct ScenarioConfig {
   SpacecraftConfig spacecraft;
   ControllerConfig controller;
   std::vector<AttitudeCommand> commands;
-  ActuatorConfig actuators;
+  ActuatorLimits actuators;            ///< section `actuators` (rods.max_dipole_Am2, wheel.*)
   AllocationConfig allocation;
   DisturbanceConfig disturbances;
   FieldSpec truth;                     ///< field.truth: the "real" field of the simulation
