@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <charconv>
-#include <cstdio>
 #include <filesystem>
 #include <system_error>
 
@@ -42,12 +40,6 @@ void CreateOutputDirectory(const std::string& directory) {
   if (ec || !std::filesystem::is_directory(directory)) {
     throw InputError("--output " + directory + ": cannot create the output directory (" + ec.message() + ")");
   }
-}
-
-std::string FormatDouble(double value) {
-  char buf[32];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
-  return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
 }
 
 }  // namespace magsim

@@ -31,7 +31,4 @@ class AtomicOutputFile {
 /// naming the flag, the directory and the system's reason.
 void CreateOutputDirectory(const std::string& directory);
 
-/// Shortest text that reads back as exactly the same double (std::to_chars).
-std::string FormatDouble(double value);
-
 }  // namespace magsim

@@ -14,6 +14,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "fieldmodels/model_catalog.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/general_format.hpp"
 #include "sim/studies/truncation_error.hpp"
 
 namespace magsim {

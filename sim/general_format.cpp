@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 namespace magsim {
 namespace {
@@ -130,6 +131,12 @@ inline char* FormatOne(char* first, double value, int digits) {
 }
 
 }  // namespace
+
+std::string FormatDouble(double value) {
+  char buf[32];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
+  return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
+}
 
 char* FormatGeneral(char* first, double value, int digits) { return FormatOne(first, value, digits); }
 

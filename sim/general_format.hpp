@@ -12,6 +12,7 @@
 /// NaN, more than 9 digits) goes to std::to_chars(general, digits), which is exact.
 /// tests/sim/general_format_test.cpp checks every precision against snprintf.
 #include <span>
+#include <string>
 
 namespace magsim {
 
@@ -22,6 +23,10 @@ inline constexpr int kMaxGeneralChars = 1 + 17 + 1 + 5;
 /// character. The caller provides kMaxGeneralChars bytes: bytes after the returned end may have
 /// been overwritten (the fast path stores whole words).
 char* FormatGeneral(char* first, double value, int digits);
+
+/// Shortest text that reads back as exactly the same double (std::to_chars): summaries, tables
+/// and the `magsim field` output, where full precision matters more than speed.
+std::string FormatDouble(double value);
 
 /// One CSV line: the values through FormatGeneral, separated by commas, ended by a newline. The
 /// caller provides values.size() · (kMaxGeneralChars + 1) + 1 bytes at `first`; returns the end.

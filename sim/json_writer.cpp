@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/atomic_file.hpp"
+#include "sim/general_format.hpp"
 
 namespace magsim {
 

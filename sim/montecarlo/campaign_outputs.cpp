@@ -7,6 +7,7 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/general_format.hpp"
 #include "sim/json_writer.hpp"
 #include "sim/montecarlo/run_row.hpp"
 #include "sim/montecarlo/statistics.hpp"

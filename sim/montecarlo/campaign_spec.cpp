@@ -9,7 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/atomic_file.hpp"
+#include "sim/general_format.hpp"
 #include "sim/scenario_config.hpp"
 
 namespace magsim::mc {

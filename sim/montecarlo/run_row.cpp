@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "fieldmodels/constants.hpp"
-#include "sim/atomic_file.hpp"
+#include "sim/general_format.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/montecarlo/sampling.hpp"
 #include "sim/run_command.hpp"

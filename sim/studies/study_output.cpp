@@ -6,6 +6,7 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/general_format.hpp"
 
 namespace magsim {
 namespace fs = std::filesystem;
