@@ -180,7 +180,7 @@ int RunRecommendDegree(const RecommendDegreeOptions& o, std::ostream& out) {
   const OrbitTrackSpec spec{o.altitude_km * 1000.0, o.inclination_deg * kDegToRad, o.raan_deg * kDegToRad, 0.0, epoch};
   const double period_s = OrbitPeriod_s(spec);
   const OrbitTrack track =
-      SampleOrbitTrack(spec, UniformTimes(o.step_s, static_cast<std::size_t>(std::ceil(o.orbits * period_s / o.step_s))));
+      SampleOrbitTrack(spec, UniformTimes(o.step_s, StepsToCover(o.orbits * period_s, o.step_s)));
   const int full = models.model().max_degree();
   std::vector<int> degrees;
   for (int n = 1; n <= full; ++n) degrees.push_back(n);

@@ -48,7 +48,7 @@ void RunDegreeCost(StudyRun& run) {
   const OrbitTrackSpec spec{altitude_km * 1000.0, inclination_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
   const double period_s = OrbitPeriod_s(spec);
   const OrbitTrack track =
-      SampleOrbitTrack(spec, UniformTimes(step_s, static_cast<std::size_t>(std::ceil(orbits * period_s / step_s))));
+      SampleOrbitTrack(spec, UniformTimes(step_s, StepsToCover(orbits * period_s, step_s)));
   const std::vector<int> degrees(degree_values.begin(), degree_values.end());
   const std::vector<TruncationErrors> errors = TruncationErrorsAlongTrack(*field.models, track, max_degree, degrees);
 

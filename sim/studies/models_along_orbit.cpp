@@ -36,7 +36,7 @@ void RunModelsAlongOrbit(StudyRun& run) {
     const OrbitTrackSpec spec{altitude_km * 1000.0, inc_deg * kDegToRad, raan_deg * kDegToRad, 0.0, field.epoch};
     const double period_s = OrbitPeriod_s(spec);
     const OrbitTrack track =
-        SampleOrbitTrack(spec, UniformTimes(step_s, static_cast<std::size_t>(std::ceil(orbits * period_s / step_s)) + 1));
+        SampleOrbitTrack(spec, UniformTimes(step_s, StepsToCover(orbits * period_s, step_s) + 1));
     std::vector<std::vector<Eigen::Vector3d>> B;
     for (PaperModel m : kPaperModels) B.push_back(PaperModelAlongTrack_O(m, *field.models, track));
     const std::vector<Eigen::Vector3d>& B_ref = B.back();

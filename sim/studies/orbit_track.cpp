@@ -59,6 +59,10 @@ std::vector<double> UniformTimes(double step_s, std::size_t count) {
   return t;
 }
 
+std::size_t StepsToCover(double duration_s, double step_s) {
+  return static_cast<std::size_t>(std::ceil(duration_s / step_s));
+}
+
 std::string PaperModelName(PaperModel model) {
   switch (model) {
     case PaperModel::kSimplifiedDipole: return "simplified_dipole";

@@ -51,6 +51,9 @@ double OrbitPeriod_s(const OrbitTrackSpec& spec);
 /// `count` samples t = k·step_s, k = 0 … count − 1.
 std::vector<double> UniformTimes(double step_s, std::size_t count);
 
+/// ⌈duration_s / step_s⌉: the UniformTimes count that covers `duration_s` (one more includes its end).
+std::size_t StepsToCover(double duration_s, double step_s);
+
 /// The models of the paper's comparisons (Sections 2.2-2.6), in its order.
 enum class PaperModel { kSimplifiedDipole, kCenteredDipole, kDipole, kQuadrupole, kOctupole, kSedecimupole, kReference };
 inline constexpr PaperModel kPaperModels[] = {PaperModel::kSimplifiedDipole, PaperModel::kCenteredDipole,

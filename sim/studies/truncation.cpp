@@ -89,7 +89,7 @@ void RunTruncation(StudyRun& run) {
     const double period_s = OrbitPeriod_s(spec);
     for (const Sampling& s : samplings) {
       const OrbitTrack track =
-          SampleOrbitTrack(spec, UniformTimes(s.step_s, static_cast<std::size_t>(std::ceil(orbits * period_s / s.step_s)) + 1));
+          SampleOrbitTrack(spec, UniformTimes(s.step_s, StepsToCover(orbits * period_s, s.step_s) + 1));
       const auto B_truth_E = FieldAlongTrack_E(c.models->Truncation(FieldKind::kDegree, truth_degree), track);
       std::vector<Eigen::Vector3d> B_truth_I(track.size());
       for (std::size_t k = 0; k < track.size(); ++k) B_truth_I[k] = track.R_IE[k] * B_truth_E[k];
