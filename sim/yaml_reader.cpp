@@ -32,6 +32,11 @@ std::vector<std::string> SplitDots(const std::string& key) {
   return parts;
 }
 
+// A scalar that yaml-cpp reads as a double (".inf" and ".nan" included: the callers' rules differ).
+bool DecodeDouble(const YAML::Node& n, double& v) { return n.IsScalar() && YAML::convert<double>::decode(n, v); }
+
+const char* const kMatrixRule = "must be 3 numbers (the diagonal) or 3 rows of 3 numbers";
+
 }  // namespace
 
 YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
@@ -130,7 +135,7 @@ double YamlReader::Number(const std::string& key, double fallback) {
   const YAML::Node n = Child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
   double v = 0.0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || std::isnan(v)) Fail(key, "must be a number");
+  if (!DecodeDouble(n, v) || std::isnan(v)) Fail(key, "must be a number");
   return v;
 }
 
@@ -182,9 +187,7 @@ std::array<double, 3> YamlReader::Vector3(const std::string& key, const std::arr
   if (!n.IsSequence() || n.size() != 3) Fail(key, "must be a list of 3 numbers");
   std::array<double, 3> v{};
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v[i]) || !std::isfinite(v[i])) {
-      Fail(key, "must be a list of 3 finite numbers");
-    }
+    if (!DecodeDouble(n[i], v[i]) || !std::isfinite(v[i])) Fail(key, "must be a list of 3 finite numbers");
   }
   return v;
 }
@@ -194,17 +197,15 @@ std::array<double, 9> YamlReader::Matrix3(const std::string& key, const std::arr
   if (!n.IsDefined() || n.IsNull()) return fallback;
   std::array<double, 9> m{};
   auto number = [&](const YAML::Node& x, double& out) {
-    if (!x.IsScalar() || !YAML::convert<double>::decode(x, out) || !std::isfinite(out)) {
-      Fail(key, "must be 3 numbers (the diagonal) or 3 rows of 3 numbers");
-    }
+    if (!DecodeDouble(x, out) || !std::isfinite(out)) Fail(key, kMatrixRule);
   };
-  if (!n.IsSequence() || n.size() != 3) Fail(key, "must be 3 numbers (the diagonal) or 3 rows of 3 numbers");
+  if (!n.IsSequence() || n.size() != 3) Fail(key, kMatrixRule);
   if (n[0].IsScalar()) {
     for (std::size_t i = 0; i < 3; ++i) number(n[i], m[4 * i]);
     return m;
   }
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!n[i].IsSequence() || n[i].size() != 3) Fail(key, "must be 3 numbers (the diagonal) or 3 rows of 3 numbers");
+    if (!n[i].IsSequence() || n[i].size() != 3) Fail(key, kMatrixRule);
     for (std::size_t j = 0; j < 3; ++j) number(n[i][j], m[3 * i + j]);
   }
   return m;
