@@ -30,7 +30,9 @@ Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a
 
 // Per-loop state and bookkeeping.
 struct Loop {
-  int model_index{-1};  // into the shared model list; -1 for the ideal loop
+  /// The field of the loop's on-board model this step, in I [T]: the truth's own sample when the
+  /// model is the truth, else its entry of the shared model fields. Null for the ideal loop.
+  const Eigen::Vector3d* B_model_I{nullptr};
   RigidBodyState body;
   PdState pd;
   // Held (zero-order hold) outputs of the last control sample.
@@ -80,9 +82,13 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
   const bool has_residual = residual_dipole_B.squaredNorm() > 0.0;
 
   // The truth and every distinct on-board model, each built once; a loop whose model is the truth
-  // reuses the truth sample of the step.
+  // reuses the truth sample of the step. The loops point at these per-step fields (reserved: at
+  // most one model per loop, so the pointers stay valid).
   const FieldSource truth(c.truth, c);
+  Eigen::Vector3d B_true_I = Eigen::Vector3d::Zero();
   std::vector<std::unique_ptr<FieldSource>> models;
+  std::vector<Eigen::Vector3d> model_field_I;
+  model_field_I.reserve(c.loops.size());
   std::vector<Loop> loops(c.loops.size());
   for (std::size_t i = 0; i < c.loops.size(); ++i) {
     Loop& L = loops[i];
@@ -92,20 +98,20 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
       continue;
     }
     const FieldSpec& spec = c.loops[i].model;
-    if (spec == c.truth) {
-      L.model_index = -2;  // the truth itself
-    } else {
-      for (std::size_t j = 0; j < models.size(); ++j) {
-        if (models[j]->spec() == spec) L.model_index = static_cast<int>(j);
-      }
-      if (L.model_index < 0) {
+    const FieldSource* source = &truth;
+    L.B_model_I = &B_true_I;
+    if (spec != c.truth) {
+      std::size_t j = 0;
+      while (j < models.size() && !(models[j]->spec() == spec)) ++j;
+      if (j == models.size()) {
         models.push_back(std::make_unique<FieldSource>(spec, c));
-        L.model_index = static_cast<int>(models.size()) - 1;
+        model_field_I.emplace_back(Eigen::Vector3d::Zero());
       }
+      source = models[j].get();
+      L.B_model_I = &model_field_I[j];
     }
-    const FieldSource& source = L.model_index == -2 ? truth : *models[L.model_index];
-    L.metrics.model_label = source.Label();
-    L.metrics.model_file = source.file();
+    L.metrics.model_label = source->Label();
+    L.metrics.model_file = source->file();
   }
 
   // Initial state: attitude relative to O and rate relative to O (docs/CONVENTIONS.md).
@@ -129,7 +135,6 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
 
   const CommandSchedule schedule{c.commands};
   std::size_t command_cursor = 0;
-  std::vector<Eigen::Vector3d> model_field_I(models.size());
   OrbitSample sample;
   const double settle_band = c.metrics.settling_band_rad;
 
@@ -142,7 +147,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
     sample.R_IE = R_IE(GreenwichMeanSiderealAngle(c.epoch.PlusSeconds(t)));
     sample.r_E_m = sample.R_IE.transpose() * s.r_I_m;
     sample.arg_latitude_rad = s.arg_latitude_rad;
-    const Eigen::Vector3d B_true_I = truth.Field_I_T(sample);
+    B_true_I = truth.Field_I_T(sample);
     const bool control_sample = k % control_ratio == 0;
     if (control_sample) {
       for (std::size_t j = 0; j < models.size(); ++j) model_field_I[j] = models[j]->Field_I_T(sample);
@@ -184,9 +189,8 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
         PdState next = controller.Update(error, shifted);
         if (derivative_on_measurement) next.filter_rad -= command;
         L.pd = next;
-        if (L.model_index != -1) {
-          const Eigen::Vector3d B_model_I = L.model_index == -2 ? B_true_I : model_field_I[L.model_index];
-          L.B_model_B = R_BI * B_model_I;
+        if (L.B_model_I) {
+          L.B_model_B = R_BI * *L.B_model_I;
           const AllocationResult a =
               allocate_eq24
                   ? AllocateEq24(L.T_c_B, L.B_model_B, c.allocation.singular_fraction)
@@ -199,7 +203,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
 
       Eigen::Vector3d T_ext_B, tau_B, m_B = Eigen::Vector3d::Zero();
       double tau_w = 0.0;
-      if (L.model_index == -1) {
+      if (!L.B_model_I) {  // the ideal loop
         T_ext_B = L.T_c_B;
         tau_B = L.T_c_B;
       } else {
