@@ -303,6 +303,28 @@ inline void ToEcef(double B_r, double B_t, double B_p, double ct, double st, dou
 
 constexpr int kBatchLanes = 16;
 
+// The batch loop of both FieldEcefBatch overloads: blocks of kBatchLanes points through the kernel.
+// load(i, x, y, z) reads point i; store(i, Bx, By, Bz) takes its field in ECEF. A short final block
+// repeats its last point so every lane holds a valid position.
+template <class Load, class Store>
+void RunBatch(const SphericalHarmonicField::Tables& tables, int degree, std::size_t count, Load load, Store store) {
+  constexpr int W = kBatchLanes;
+  const Kernel<W> kernel = BatchKernel<W>(degree);
+  LaneField<W> f;
+  double px[W], py[W], pz[W];
+  for (std::size_t start = 0; start < count; start += W) {
+    const std::size_t lanes = std::min<std::size_t>(W, count - start);
+    for (int l = 0; l < W; ++l) load(start + std::min<std::size_t>(l, lanes - 1), px[l], py[l], pz[l]);
+    kernel(tables, px, py, pz, f);
+    for (std::size_t l = 0; l < lanes; ++l) {
+      double Bx, By, Bz;
+      ToEcef(f.B_r[l], f.B_theta[l], f.B_phi[l], f.cos_theta[l], f.sin_theta[l], f.cos_phi[l], f.sin_phi[l], Bx, By,
+             Bz);
+      store(start + l, Bx, By, Bz);
+    }
+  }
+}
+
 }  // namespace
 
 SphericalHarmonicField::SphericalHarmonicField(const GaussCoefficients& coefficients, int degree)
@@ -356,42 +378,31 @@ SphericalField SphericalHarmonicField::FieldSpherical(const Eigen::Vector3d& r_E
 
 void SphericalHarmonicField::FieldEcefBatch(std::size_t count, const double* x, const double* y, const double* z,
                                             double* Bx, double* By, double* Bz) const {
-  constexpr int W = kBatchLanes;
-  const Kernel<W> kernel = BatchKernel<W>(degree_);
-  LaneField<W> f;
-  double px[W], py[W], pz[W];
-  for (std::size_t start = 0; start < count; start += W) {
-    const std::size_t lanes = std::min<std::size_t>(W, count - start);
-    for (int l = 0; l < W; ++l) {
-      // A short final block repeats its last point so every lane holds a valid position.
-      const std::size_t i = start + std::min<std::size_t>(l, lanes - 1);
-      px[l] = x[i];
-      py[l] = y[i];
-      pz[l] = z[i];
-    }
-    kernel(tables_, px, py, pz, f);
-    for (std::size_t l = 0; l < lanes; ++l) {
-      ToEcef(f.B_r[l], f.B_theta[l], f.B_phi[l], f.cos_theta[l], f.sin_theta[l], f.cos_phi[l], f.sin_phi[l],
-             Bx[start + l], By[start + l], Bz[start + l]);
-    }
-  }
+  RunBatch(
+      tables_, degree_, count,
+      [&](std::size_t i, double& px, double& py, double& pz) {
+        px = x[i];
+        py = y[i];
+        pz = z[i];
+      },
+      [&](std::size_t i, double bx, double by, double bz) {
+        Bx[i] = bx;
+        By[i] = by;
+        Bz[i] = bz;
+      });
 }
 
 void SphericalHarmonicField::FieldEcefBatch(std::span<const Eigen::Vector3d> r_E_m,
                                             std::span<Eigen::Vector3d> B_E_T) const {
   assert(r_E_m.size() == B_E_T.size());
-  constexpr int W = kBatchLanes;
-  double x[W], y[W], z[W], bx[W], by[W], bz[W];
-  for (std::size_t start = 0; start < r_E_m.size(); start += W) {
-    const std::size_t lanes = std::min<std::size_t>(W, r_E_m.size() - start);
-    for (std::size_t l = 0; l < lanes; ++l) {
-      x[l] = r_E_m[start + l].x();
-      y[l] = r_E_m[start + l].y();
-      z[l] = r_E_m[start + l].z();
-    }
-    FieldEcefBatch(lanes, x, y, z, bx, by, bz);
-    for (std::size_t l = 0; l < lanes; ++l) B_E_T[start + l] = Eigen::Vector3d(bx[l], by[l], bz[l]);
-  }
+  RunBatch(
+      tables_, degree_, r_E_m.size(),
+      [&](std::size_t i, double& px, double& py, double& pz) {
+        px = r_E_m[i].x();
+        py = r_E_m[i].y();
+        pz = r_E_m[i].z();
+      },
+      [&](std::size_t i, double bx, double by, double bz) { B_E_T[i] = Eigen::Vector3d(bx, by, bz); });
 }
 
 }  // namespace magsim
