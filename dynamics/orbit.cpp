@@ -35,7 +35,7 @@ double J2RaanRatePerCosInclination_rad_s(double radius_m) {
 
 double SunSynchronousInclination_rad(double altitude_m) {
   CheckAltitude(altitude_m, "SunSynchronousInclination_rad");
-  const double radius_m = kWgs84SemiMajorAxis_m + altitude_m;
+  const double radius_m = kOrbitReferenceRadius_m + altitude_m;
   const double cos_i = (2.0 * kPi / kTropicalYear_s) / J2RaanRatePerCosInclination_rad_s(radius_m);
   if (cos_i < -1.0) {
     throw InputError("SunSynchronousInclination_rad: altitude_m = " + std::to_string(altitude_m) +
@@ -50,7 +50,7 @@ CircularOrbit::CircularOrbit(const CircularOrbitParameters& p) : parameters_(p) 
     throw InputError("CircularOrbit: inclination_rad, raan_rad and arg_latitude_rad must be finite");
   }
   R1_minus_inclination_ = R1(-p.inclination_rad);
-  radius_m_ = kWgs84SemiMajorAxis_m + p.altitude_m;
+  radius_m_ = kOrbitReferenceRadius_m + p.altitude_m;
   mean_motion_rad_s_ = MeanMotion_rad_s(radius_m_);
   raan_rate_rad_s_ = p.j2_raan_drift ? J2RaanRatePerCosInclination_rad_s(radius_m_) * std::cos(p.inclination_rad) : 0.0;
 }

@@ -9,12 +9,11 @@
 #include <gtest/gtest.h>
 
 #include "fieldmodels/input_error.hpp"
+#include "paper_gains.hpp"
 
 namespace magsim {
 namespace {
 
-// Paper Section 4.5: X gains for roll, Y gains used for pitch and yaw (docs/CONVENTIONS.md).
-const std::array<PdGains, 3> kPaperGains{{{0.001, 2000.0, 1.0}, {0.0015, 1100.0, 1.0}, {0.0015, 1100.0, 1.0}}};
 constexpr double kTs_s = 0.1;
 // Closed forms vs a handful of flops on O(1e-3) values: relative round-off a few ulp.
 constexpr double kTolRelative = 1e-13;

@@ -19,6 +19,7 @@
 #include "control/pd_controller.hpp"
 #include "dynamics/attitude.hpp"
 #include "dynamics/rigid_body.hpp"
+#include "paper_gains.hpp"
 
 namespace magsim {
 namespace {
@@ -26,7 +27,6 @@ namespace {
 constexpr double kStep_rad = 1e-3;       // small step command: the single-axis motion is linear
 constexpr double kDuration_s = 6000.0;   // ≈ 3 time constants of the slow closed-loop pole (≈ 1/D)
 const Eigen::Vector3d kPrincipalInertia_kgm2(30.0, 40.0, 20.0);  // paper Section 4.5
-const std::array<PdGains, 3> kPaperGains{{{0.001, 2000.0, 1.0}, {0.0015, 1100.0, 1.0}, {0.0015, 1100.0, 1.0}}};
 
 struct AxisCase {
   int axis;  // 0 = roll (x), 1 = pitch (y), 2 = yaw (z)
