@@ -92,10 +92,10 @@ YamlReader::YamlReader(YAML::Node node, std::string path, std::shared_ptr<const 
 }
 
 std::string YamlReader::Location(const std::string& key, const YAML::Node& node) const {
-  // An overridden key (or a section containing it) reports the flag.
+  // An overridden key (or a section or list containing it) reports the flag.
   const std::string full = KeyPath(key);
   for (const auto& [k, flag] : source_->overrides) {
-    if (k == full || full.rfind(k + ".", 0) == 0) return "--set " + flag;
+    if (k == full || full.rfind(k + ".", 0) == 0 || full.rfind(k + "[", 0) == 0) return "--set " + flag;
   }
   YAML::Mark mark = YAML::Mark::null_mark();
   if (node.IsDefined()) {

@@ -137,6 +137,12 @@ TEST_F(ConfigFile, SetOverridesReachTheConfiguration) {
   EXPECT_DOUBLE_EQ(c.orbit.raan_rad, 45.0 * kDegToRad);
 }
 
+TEST_F(ConfigFile, BadEntryOfAnOverriddenListNamesTheFlag) {
+  const std::string flag = "loops=[{name: q, model: {model: IGRF12, kind: quadrupol}}]";
+  const std::string msg = ErrorOf(kMinimal, {flag});
+  EXPECT_NE(msg.find("--set " + flag + ": loops[0].model.kind = quadrupol: must be one of"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigFile, CommandAngleOutOfRangeNamesItsOwnKey) {
   const std::string msg = ErrorOf(Replace(kMinimal, "yaw_deg: -3", "yaw_deg: -95"));
   EXPECT_NE(msg.find(":12:"), std::string::npos) << msg;
