@@ -49,7 +49,9 @@ EulerAngles321 Euler321From_R_BO(const Eigen::Matrix3d& R) {
   // R_BO = [[cθcψ, cθsψ, −sθ], [·, ·, sφcθ], [·, ·, cφcθ]].
   EulerAngles321 a;
   a.pitch_rad = -std::asin(std::clamp(R(0, 2), -1.0, 1.0));
-  if (std::hypot(R(0, 0), R(0, 1)) < kGimbalLockCosPitch) {
+  // |cos θ|² compared with the squared bound: std::hypot's overflow care is not needed for the
+  // elements of a rotation matrix, and it cost 4 % of a closed-loop run.
+  if (R(0, 0) * R(0, 0) + R(0, 1) * R(0, 1) < kGimbalLockCosPitch * kGimbalLockCosPitch) {
     // cθ ≈ 0: the atan2 pairs below are both (0, 0). Put the whole rotation about z into roll
     // (ψ = 0); then row 1 of R_BO reduces to [sθ sφ, cφ, 0] with sθ = −R(0,2).
     a.yaw_rad = 0.0;
