@@ -52,7 +52,7 @@ void CoefficientModel::CheckValidity(double t, ValidityPolicy policy) const {
   msg << "model " << name_ << " (" << source_path_ << ") is valid from " << valid_from_year_ << " to "
       << valid_to_year_ << "; the requested time " << t << " is outside it";
   if (policy == ValidityPolicy::kReject) {
-    throw InputError(msg.str() + " (allow extrapolation explicitly to use it anyway)");
+    throw InputError(msg.str());  // the caller adds how its users opt in to extrapolation
   }
   if (!warned_->exchange(true)) {
     std::fprintf(stderr, "warning: %s; extrapolating linearly\n", msg.str().c_str());

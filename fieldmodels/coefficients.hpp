@@ -52,6 +52,9 @@ class CoefficientModel {
   double valid_from_year() const { return valid_from_year_; }
   double valid_to_year() const { return valid_to_year_; }
   bool IsValidAt(double decimal_year) const;
+  /// Outside [valid_from, valid_to]: throws InputError (kReject), or warns once per model on stderr
+  /// (kWarnAndExtrapolate). Inside: nothing.
+  void CheckValidity(double decimal_year, ValidityPolicy policy) const;
 
   /// Coefficients at `decimal_year`. Outside [valid_from, valid_to] it throws InputError unless the
   /// policy allows extrapolation (SHC: the nearest segment's line; COF: the secular variation).
@@ -59,7 +62,6 @@ class CoefficientModel {
 
  private:
   CoefficientModel() = default;
-  void CheckValidity(double decimal_year, ValidityPolicy policy) const;
 
   std::string name_;
   std::string source_path_;

@@ -42,4 +42,25 @@ void CreateOutputDirectory(const std::string& directory) {
   }
 }
 
+OutputDirectory::OutputDirectory(const std::string& directory) {
+  namespace fs = std::filesystem;
+  fs::path deepest = fs::path(directory).lexically_normal();
+  if (!deepest.has_filename()) deepest = deepest.parent_path();  // "out/" names the same directory as "out"
+  std::error_code ec;
+  for (fs::path p = deepest; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.push_back(p);
+    if (p == p.parent_path()) break;  // a root
+  }
+  CreateOutputDirectory(directory);
+}
+
+OutputDirectory::~OutputDirectory() {
+  for (const std::filesystem::path& p : created_) {
+    std::error_code ec;
+    // remove() deletes only an empty directory; a non-empty one (the run succeeded, or another
+    // writer is using it) ends the walk up.
+    if (!std::filesystem::remove(p, ec)) break;
+  }
+}
+
 }  // namespace magsim

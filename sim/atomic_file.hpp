@@ -3,8 +3,10 @@
 /// file beside the target, Commit() flushes and renames it (atomic on POSIX), and a destructor
 /// without Commit() — an error or exception path — removes the temporary. A crash leaves at most a
 /// `.tmp` file, never a half-written target.
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace magsim {
 
@@ -30,5 +32,19 @@ class AtomicOutputFile {
 /// Creates `directory` and its parents if needed (the target of `--output`). Throws InputError
 /// naming the flag, the directory and the system's reason.
 void CreateOutputDirectory(const std::string& directory);
+
+/// CreateOutputDirectory for a command that may still fail before its first file is complete: the
+/// destructor removes the directories this object created that are still empty, so a failed run
+/// leaves no empty `--output` directory behind. Directories that existed before are never touched.
+class OutputDirectory {
+ public:
+  explicit OutputDirectory(const std::string& directory);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+ private:
+  std::vector<std::filesystem::path> created_;  ///< deepest first
+};
 
 }  // namespace magsim

@@ -131,7 +131,7 @@ void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::
     } catch (const InputError& e) {
       // Name the row: the year came from it.
       throw InputError(input_name + ":" + std::to_string(row.line) + ": decimal_year = " + FormatDouble(row.year) +
-                       ": " + e.what());
+                       ": " + e.what() + " (pass --allow-outside-validity to extrapolate)");
     }
   };
   if (!o.allow_outside_validity) {

@@ -1,8 +1,10 @@
 #include "field_source.hpp"
 
 #include "fieldmodels/constants.hpp"
+#include "fieldmodels/input_error.hpp"
 #include "fieldmodels/model_catalog.hpp"
 #include "fieldmodels/simplified_dipole.hpp"
+#include "fieldmodels/time.hpp"
 
 namespace magsim {
 
@@ -13,9 +15,22 @@ FieldSource::FieldSource(const FieldSpec& spec, const ScenarioConfig& config) : 
     return;
   }
   const FieldKind kind = ParseFieldKind(spec.kind, "kind");
-  harmonic_.emplace(LoadModel(spec.model, config.data_dir), kind, spec.degree,
-                    config.allow_outside_validity ? ValidityPolicy::kWarnAndExtrapolate : ValidityPolicy::kReject);
-  harmonic_->SetDecimalYear(DecimalYear(config.epoch));
+  const ValidityPolicy policy =
+      config.allow_outside_validity ? ValidityPolicy::kWarnAndExtrapolate : ValidityPolicy::kReject;
+  harmonic_.emplace(LoadModel(spec.model, config.data_dir), kind, spec.degree, policy);
+  // The coefficients are held at the epoch, but the whole run, first step to last, must lie in the
+  // model's validity window (docs/CONVENTIONS.md "Time"): check both ends, naming the keys.
+  const UtcTime end = config.epoch.PlusSeconds(config.duration_s);
+  try {
+    harmonic_->SetDecimalYear(DecimalYear(config.epoch));
+    harmonic_->model().CheckValidity(DecimalYear(end), policy);
+  } catch (const InputError& e) {
+    const bool start_outside = !harmonic_->model().IsValidAt(DecimalYear(config.epoch));
+    const std::string when = start_outside ? "epoch = " + FormatUtcIso8601(config.epoch)
+                                           : "epoch + duration_s = " + FormatUtcIso8601(end) + " (the run's end)";
+    throw InputError(config.source_file + ": " + when + ": " + e.what() +
+                     " (set field.allow_outside_validity: true to extrapolate)");
+  }
 }
 
 Eigen::Vector3d FieldSource::Field_I_T(const OrbitSample& s) const {

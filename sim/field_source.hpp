@@ -24,7 +24,8 @@ struct OrbitSample {
 
 class FieldSource {
  public:
-  /// Resolves the file through the data search path and checks validity at the epoch (InputError).
+  /// Resolves the file through the data search path and checks that the run, epoch to
+  /// epoch + duration_s, lies in the model's validity window (InputError naming the key).
   FieldSource(const FieldSpec& spec, const ScenarioConfig& config);
 
   Eigen::Vector3d Field_I_T(const OrbitSample& s) const;

@@ -17,7 +17,7 @@ namespace magsim {
 namespace fs = std::filesystem;
 
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs) {
-  CreateOutputDirectory(directory);
+  const OutputDirectory output_directory(directory);  // removed again if the run fails before writing
   std::vector<std::string> log_paths;
   if (config.log_interval_s > 0) {
     for (const auto& loop : config.loops) log_paths.push_back((fs::path(directory) / (loop.name + ".csv")).string());

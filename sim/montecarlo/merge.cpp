@@ -51,7 +51,7 @@ void MergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
     throw InputError("mc merge: the inputs hold " + std::to_string(rows.size()) + " of " + std::to_string(info.runs) +
                      " runs (first missing: run " + std::to_string(first_missing) + "); merge every shard");
   }
-  CreateOutputDirectory(output);
+  const OutputDirectory output_directory(output);  // removed again if a write fails
   WriteCampaignOutputs(info, header, rows, output);
 }
 

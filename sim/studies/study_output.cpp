@@ -50,7 +50,7 @@ std::vector<std::string> StudyOutput::FileNames() const {
 }
 
 void StudyOutput::Commit(const std::string& directory) {
-  CreateOutputDirectory(directory);
+  const OutputDirectory output_directory(directory);  // removed again if a write fails
   // Open every temporary first so that a write error leaves none of the targets replaced.
   std::vector<std::unique_ptr<AtomicOutputFile>> files;
   for (const auto& t : tables_) {

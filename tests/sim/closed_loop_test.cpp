@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fieldmodels/constants.hpp"
+#include "fieldmodels/input_error.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/run_command.hpp"
 #include "sim/run_outputs.hpp"
@@ -152,6 +153,39 @@ TEST(ClosedLoop, LogsCarryTheConfiguredDigits) {
     }
     EXPECT_EQ(row, expected.size());
   }
+}
+
+// The whole run, epoch to epoch + duration_s, must lie in the truth's validity window
+// (docs/CONVENTIONS.md "Time"; IGRF-12 ends at 2020.0). Truth of "nothing left behind": the
+// directory tree the run was asked to create does not exist after the error, while a directory
+// that already held a user's files keeps them untouched.
+TEST(ClosedLoop, RunOutsideTheModelsValidityIsRejectedAndWritesNothing) {
+  const magsim_test::TempDir dir;
+  const fs::path nested = dir.path() / "new" / "runs";
+  auto expect_error = [&](const std::vector<std::string>& sets, const std::string& fragment) {
+    try {
+      RunAndWrite(Short(sets), nested.string());
+      ADD_FAILURE() << "no error for " << fragment;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(fragment), std::string::npos) << what;
+      EXPECT_NE(what.find("field.allow_outside_validity: true"), std::string::npos) << what;
+    }
+    EXPECT_FALSE(fs::exists(dir.path() / "new")) << "an empty output directory was left behind";
+  };
+  expect_error({"epoch=2021-01-01T00:00:00Z"}, "epoch = 2021-01-01T00:00:00.000Z: model IGRF12");
+  // Starts 5 minutes before the end of validity; the 600 s run ends 5 minutes after it.
+  expect_error({"epoch=2019-12-31T23:55:00Z"}, "epoch + duration_s = 2020-01-01T00:05:00.000Z (the run's end)");
+
+  // A directory the user already had keeps what it held.
+  const std::string kept = dir.Write("mine/notes.txt", "keep me");
+  EXPECT_THROW(RunAndWrite(Short({"epoch=2021-01-01T00:00:00Z"}), (dir.path() / "mine").string()), InputError);
+  EXPECT_EQ(ReadText(kept), "keep me");
+  EXPECT_EQ(dir.Entries().size(), 1u);
+
+  // Opting in runs it (and warns on stderr).
+  RunAndWrite(Short({"epoch=2019-12-31T23:55:00Z", "field.allow_outside_validity=true"}), nested.string());
+  EXPECT_TRUE(fs::exists(nested / "summary.json"));
 }
 
 }  // namespace
