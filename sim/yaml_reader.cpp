@@ -83,8 +83,9 @@ YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std:
   return root;
 }
 
-YamlReader::YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source)
-    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+YamlReader::YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source,
+                       YAML::Mark enclosing)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)), enclosing_(enclosing) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
     throw InputError(Location("", node_) + ": " + (path_.empty() ? "document" : path_) + " = " + Describe(node_) +
                      ": must be a map of keys");
@@ -102,6 +103,8 @@ std::string YamlReader::Location(const std::string& key, const YAML::Node& node)
     mark = node.Mark();
   } else if (node_.IsDefined()) {
     mark = node_.Mark();
+  } else {
+    mark = enclosing_;
   }
   if (mark.is_null() || mark.line < 0) return source_->file;
   return source_->file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
@@ -214,7 +217,7 @@ std::array<double, 9> YamlReader::Matrix3(const std::string& key, const std::arr
 YamlReader YamlReader::Section(const std::string& key) {
   const YAML::Node n = Child(key);
   if (n.IsDefined() && !n.IsNull() && !n.IsMap()) Fail(key, "must be a section (a map of keys)");
-  return YamlReader(n, KeyPath(key), source_);
+  return YamlReader(n, KeyPath(key), source_, node_.IsDefined() ? node_.Mark() : enclosing_);
 }
 
 std::vector<YamlReader> YamlReader::List(const std::string& key) {

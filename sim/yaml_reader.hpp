@@ -28,7 +28,10 @@ YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std:
 
 class YamlReader {
  public:
-  YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source);
+  /// `enclosing` is where the nearest enclosing map that exists starts: an error about a key of a
+  /// section missing from the file points there rather than at no line at all.
+  YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source,
+             YAML::Mark enclosing = YAML::Mark::null_mark());
 
   bool Has(const std::string& key) const;
   double Number(const std::string& key, double fallback);
@@ -68,6 +71,7 @@ class YamlReader {
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const YamlSource> source_;
+  YAML::Mark enclosing_;
   std::set<std::string> used_;
 };
 

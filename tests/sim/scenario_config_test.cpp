@@ -92,6 +92,14 @@ TEST_F(ConfigFile, MissingRequiredKey) {
   EXPECT_NE(msg.find("duration_s = (empty): is required"), std::string::npos) << msg;
 }
 
+// A key missing from a section that is itself missing (here `roll` misfiled under `gains:`) points
+// at the start of the nearest enclosing map that exists: line 8, column 3 of `controller:`'s body.
+TEST_F(ConfigFile, MissingKeyOfAMissingSectionPointsAtTheEnclosingSection) {
+  const std::string msg = ErrorOf(Replace(kMinimal, "  roll: {P: 0.001, D_s: 2000, N_rad_s: 1}\n",
+                                          "  gains:\n    roll: {P: 0.001, D_s: 2000, N_rad_s: 1}\n"));
+  EXPECT_NE(msg.find(path_ + ":8:3: controller.roll.P = (empty): is required"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigFile, DurationMustBeWholeNumberOfSteps) {
   const std::string msg = ErrorOf(Replace(kMinimal, "duration_s: 100", "duration_s: 100.2"));
   EXPECT_NE(msg.find(":2:13: duration_s = 100.2: must be a whole multiple of step_s"), std::string::npos) << msg;
