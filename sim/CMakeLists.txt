@@ -10,6 +10,7 @@ add_library(magsim_sim
   run_outputs.cpp
   async_loop_logs.cpp
   thread_placement.cpp
+  progress.cpp
   run_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

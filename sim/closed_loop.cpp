@@ -62,7 +62,7 @@ double PenaltyPercent(double e_model, double e_reference) {
   return e_reference != 0.0 ? 100.0 * (e_model - e_reference) / e_reference : std::nan("");
 }
 
-RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
+RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const ProgressSink& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = c.step_s;
   const long long steps = c.StepCount();
@@ -153,6 +153,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink) {
       for (std::size_t j = 0; j < models.size(); ++j) model_field_I[j] = models[j]->Field_I_T(sample);
     }
     const Eigen::Vector3d command = schedule.At(t, command_cursor);
+    if (progress && k % kProgressIntervalSteps == 0) progress(k);
 
     for (std::size_t li = 0; li < loops.size(); ++li) {
       Loop& L = loops[li];

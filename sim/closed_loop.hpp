@@ -67,9 +67,13 @@ struct RunSummary {
 /// Called for every logged sample; loop_index follows the configuration's `loops` order.
 using SampleSink = std::function<void(std::size_t loop_index, const LoopSample& sample)>;
 
+/// Called every kProgressIntervalSteps steps with the number of steps done (for a progress display).
+using ProgressSink = std::function<void(long long steps_done)>;
+inline constexpr long long kProgressIntervalSteps = 1 << 16;
+
 /// Runs the scenario. Throws InputError for unusable configurations (missing files, dates outside a
-/// model's validity, non-physical inertia). `sink` may be empty (no logs).
-RunSummary RunClosedLoop(const ScenarioConfig& config, const SampleSink& sink = {});
+/// model's validity, non-physical inertia). `sink` and `progress` may be empty.
+RunSummary RunClosedLoop(const ScenarioConfig& config, const SampleSink& sink = {}, const ProgressSink& progress = {});
 
 /// 100 (E_dipole − E_igrf) / E_igrf, NaN when E_igrf = 0.
 double PenaltyPercent(double e_model, double e_reference);

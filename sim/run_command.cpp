@@ -11,12 +11,14 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/async_loop_logs.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/progress.hpp"
 #include "sim/run_outputs.hpp"
 
 namespace magsim {
 namespace fs = std::filesystem;
 
-RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs) {
+RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs,
+                       bool show_progress) {
   const OutputDirectory output_directory(directory);  // removed again if the run fails before writing
   std::vector<std::string> log_paths;
   if (config.log_interval_s > 0) {
@@ -28,7 +30,12 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
     logs.emplace(log_paths, config.log_digits);
     sink = [&logs](std::size_t i, const LoopSample& s) { logs->Write(i, s); };
   }
-  RunSummary summary = RunClosedLoop(config, sink);
+  // Silent for the first second: the paper maneuver takes ~25 ms, a 10⁷ s run tens of seconds.
+  Progress progress("run", "steps", config.StepCount(), show_progress, 1.0);
+  RunSummary summary =
+      RunClosedLoop(config, sink, show_progress ? ProgressSink([&progress](long long k) { progress.Advance(k); })
+                                                : ProgressSink());
+  progress.Finish(/*always=*/false, config.StepCount());
 
   // The summaries are written while the log writer drains its last samples; then, everything
   // being complete, the files appear under their names.
@@ -94,7 +101,7 @@ void AddRunSubcommand(CLI::App& app) {
   cmd->add_option("config", o->config, "Scenario YAML file, e.g. configs/paper_maneuver.yaml")->required();
   cmd->add_option("--set", o->sets, "Override a key: --set orbit.altitude_km=600 (repeatable)");
   cmd->add_option("--output", o->output, "Output directory (default results/runs/<config-name>/)");
-  cmd->add_flag("--quiet", o->quiet, "Do not print the effort table");
+  cmd->add_flag("--quiet", o->quiet, "Do not print the effort table or the progress of long runs");
   cmd->footer(
       "Writes <loop>.csv logs (a row every output.log_interval_s, numbers with output.log_digits\n"
       "significant digits: 9 by default, 17 = lossless), summary.json and summary.csv. Each file\n"
@@ -103,7 +110,7 @@ void AddRunSubcommand(CLI::App& app) {
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
     const std::string dir = o->output.empty() ? "results/runs/" + config.name : o->output;
     RunOutputs outputs;
-    const RunSummary summary = RunAndWrite(config, dir, &outputs);
+    const RunSummary summary = RunAndWrite(config, dir, &outputs, !o->quiet);
     if (!o->quiet) {
       PrintEffortTable(config, summary, std::cout);
       std::cout << "\nwrote " << outputs.files.size() << " files to " << dir << "/\n";

@@ -18,7 +18,9 @@ struct RunOutputs {
 };
 
 /// Runs `config` and writes its outputs into `directory` (created if needed). Throws InputError.
-RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs = nullptr);
+/// `show_progress`: a progress display on stderr once the run has taken more than a second.
+RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs = nullptr,
+                       bool show_progress = false);
 
 /// The terminal effort table (per loop efforts, saturations, convergence, then penalties).
 void PrintEffortTable(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);

@@ -7,7 +7,6 @@ add_library(magsim_montecarlo
   journal.cpp
   statistics.cpp
   campaign_outputs.cpp
-  progress.cpp
   campaign.cpp
   merge.cpp
   mc_command.cpp

@@ -42,7 +42,7 @@ Shard ParseShard(const std::string& text) {
 
 CampaignSession::CampaignSession(const CampaignSpec& spec, const CampaignOptions& options)
     : spec_(spec), options_(options), header_(RunsCsvHeader(spec)),
-      progress_(0, false) {
+      progress_("mc", "runs", 0, false) {
   const fs::path dir = PrepareDirectory(options.output_dir);
   journal_ = std::make_unique<Journal>((dir / "journal.txt").string(), spec.fingerprint, header_, options.resume);
   for (long long i = options.shard.k; i < spec.runs; i += options.shard.count) {
@@ -55,7 +55,7 @@ CampaignSession::CampaignSession(const CampaignSpec& spec, const CampaignOptions
                        ", which is not in this shard; resume with the original --shard");
     }
   }
-  progress_ = Progress(static_cast<long long>(pending_.size()), options.progress);
+  progress_ = Progress("mc", "runs", static_cast<long long>(pending_.size()), options.progress);
   if (options.progress && options.resume && already_done() > 0) {
     std::fprintf(stderr, "mc: resuming %s: %lld of %lld runs already done%s\n", options.output_dir.c_str(),
                  already_done(), shard_runs_, journal_->discarded_lines() ? " (one torn journal line discarded)" : "");

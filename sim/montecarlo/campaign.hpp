@@ -10,7 +10,7 @@
 
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/journal.hpp"
-#include "sim/montecarlo/progress.hpp"
+#include "sim/progress.hpp"
 
 namespace magsim::mc {
 
