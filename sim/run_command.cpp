@@ -1,8 +1,10 @@
 #include "run_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -16,6 +18,25 @@
 
 namespace magsim {
 namespace fs = std::filesystem;
+namespace {
+
+// The loop logs in `directory` other than `written`, sorted by name.
+std::vector<std::string> StaleLoopLogs(const std::string& directory, const std::vector<std::string>& written) {
+  const std::string header = LoopCsvHeader();
+  std::vector<std::string> stale;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(directory, ec)) {
+    const fs::path& p = entry.path();
+    if (p.extension() != ".csv" || std::find(written.begin(), written.end(), p.string()) != written.end()) continue;
+    std::ifstream in(p);
+    std::string first_line;
+    if (std::getline(in, first_line) && first_line + "\n" == header) stale.push_back(p.string());
+  }
+  std::sort(stale.begin(), stale.end());
+  return stale;
+}
+
+}  // namespace
 
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs,
                        bool show_progress) {
@@ -50,7 +71,10 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   csv.Commit();
   written.push_back(json.path());
   written.push_back(csv.path());
-  if (outputs) outputs->files = written;
+  if (outputs) {
+    outputs->files = written;
+    outputs->stale_logs = StaleLoopLogs(directory, written);
+  }
   return summary;
 }
 
@@ -111,6 +135,9 @@ void AddRunSubcommand(CLI::App& app) {
     const std::string dir = o->output.empty() ? "results/runs/" + config.name : o->output;
     RunOutputs outputs;
     const RunSummary summary = RunAndWrite(config, dir, &outputs, !o->quiet);
+    for (const std::string& stale : outputs.stale_logs) {
+      std::cerr << "warning: " << stale << " is a loop log of an earlier run (not written by this one)\n";
+    }
     if (!o->quiet) {
       PrintEffortTable(config, summary, std::cout);
       std::cout << "\nwrote " << outputs.files.size() << " files to " << dir << "/\n";

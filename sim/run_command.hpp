@@ -15,6 +15,9 @@ namespace magsim {
 
 struct RunOutputs {
   std::vector<std::string> files;  ///< written, in order
+  /// Loop logs (files with the loop-log header) already in the directory that this run did not
+  /// write: left from an earlier run with other loops or logging on. Kept, but worth a warning.
+  std::vector<std::string> stale_logs;
 };
 
 /// Runs `config` and writes its outputs into `directory` (created if needed). Throws InputError.

@@ -188,5 +188,22 @@ TEST(ClosedLoop, RunOutsideTheModelsValidityIsRejectedAndWritesNothing) {
   EXPECT_TRUE(fs::exists(nested / "summary.json"));
 }
 
+// Truth: the directory listing. Logs an earlier run left are kept (never deleted) and reported, so a
+// plot of the directory does not silently mix two runs; files that are not loop logs are ignored.
+TEST(ClosedLoop, LoopLogsOfAnEarlierRunAreKeptAndReported) {
+  const magsim_test::TempDir dir;
+  const std::string out = (dir.path() / "run").string();
+  RunAndWrite(Short({"output.log_interval_s=60"}), out);
+  dir.Write("run/notes.csv", "mine\n");
+  RunOutputs second;
+  RunAndWrite(Short({"output.log_interval_s=60", "loops=[{name: ideal, actuation: ideal}]"}), out, &second);
+  const std::vector<std::string> expected = {(fs::path(out) / "dipole.csv").string(), (fs::path(out) / "igrf.csv").string()};
+  EXPECT_EQ(second.stale_logs, expected);
+  EXPECT_TRUE(fs::exists(expected[0]));
+  RunOutputs third;
+  RunAndWrite(Short({"output.log_interval_s=60"}), out, &third);
+  EXPECT_TRUE(third.stale_logs.empty());
+}
+
 }  // namespace
 }  // namespace magsim
