@@ -11,6 +11,7 @@ add_library(magsim_sim
   async_loop_logs.cpp
   thread_placement.cpp
   progress.cpp
+  interrupt.cpp
   run_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

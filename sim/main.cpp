@@ -7,6 +7,7 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/field_command.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/montecarlo/mc_command.hpp"
 #include "sim/run_command.hpp"
 #include "sim/studies/study_command.hpp"
@@ -19,10 +20,14 @@ int main(int argc, char** argv) {
   magsim::AddRunSubcommand(app);
   magsim::AddMonteCarloSubcommand(app);
   magsim::AddStudySubcommand(app);
+  magsim::InstallInterruptHandlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const magsim::Interrupted& e) {
+    std::fprintf(stderr, "\nmagsim: %s\n", e.what());
+    return 128 + magsim::InterruptSignal();
   } catch (const magsim::InputError& e) {
     std::fprintf(stderr, "magsim: error: %s\n", e.what());
     return 2;

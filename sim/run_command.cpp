@@ -13,6 +13,8 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/async_loop_logs.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/general_format.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/progress.hpp"
 #include "sim/run_outputs.hpp"
 
@@ -53,9 +55,12 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   }
   // Silent for the first second: the paper maneuver takes ~25 ms, a 10⁷ s run tens of seconds.
   Progress progress("run", "steps", config.StepCount(), show_progress, 1.0);
-  RunSummary summary =
-      RunClosedLoop(config, sink, show_progress ? ProgressSink([&progress](long long k) { progress.Advance(k); })
-                                                : ProgressSink());
+  const auto on_progress = [&](long long k) {
+    progress.Advance(k);
+    ThrowIfInterrupted("stopped at t = " + FormatDouble(static_cast<double>(k) * config.step_s) + " s of " +
+                       FormatDouble(config.duration_s) + " s; no output written");
+  };
+  RunSummary summary = RunClosedLoop(config, sink, on_progress);
   progress.Finish(/*always=*/false, config.StepCount());
 
   // The summaries are written while the log writer drains its last samples; then, everything

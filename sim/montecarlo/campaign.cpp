@@ -9,6 +9,7 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"
 
@@ -76,6 +77,11 @@ void CampaignSession::Record(long long index, const std::string& row) {
   progress_.Tick();
 }
 
+void CampaignSession::ThrowIfInterrupted() const {
+  magsim::ThrowIfInterrupted(std::to_string(journal_->rows().size()) + " of " + std::to_string(shard_runs_) +
+                             " runs of the shard are in the journal; continue with --resume");
+}
+
 void CampaignSession::Finish() {
   progress_.Finish();
   if (static_cast<long long>(journal_->rows().size()) != shard_runs_) {
@@ -92,7 +98,8 @@ void RunOnThreads(CampaignSession& session, int threads) {
   std::exception_ptr failure;  // journal write errors: stop and report (a run's own failure is a row)
   std::mutex failure_mutex;
   const auto work = [&] {
-    for (std::size_t i = next++; i < pending.size(); i = next++) {
+    // After Ctrl-C no new run starts; the ones under way finish and are journalled.
+    for (std::size_t i = next++; i < pending.size() && !InterruptRequested(); i = next++) {
       try {
         session.Record(pending[i], session.Execute(pending[i]));
       } catch (...) {
@@ -108,6 +115,7 @@ void RunOnThreads(CampaignSession& session, int threads) {
     work();
   }
   if (failure) std::rethrow_exception(failure);
+  session.ThrowIfInterrupted();
 }
 
 void RunCampaign(const CampaignSpec& spec, const CampaignOptions& options) {

@@ -42,6 +42,8 @@ class CampaignSession {
   /// Runs of this shard not yet in the journal, ascending.
   const std::vector<long long>& pending() const { return pending_; }
   long long already_done() const { return shard_runs_ - static_cast<long long>(pending_.size()); }
+  /// After SIGINT/SIGTERM: throws Interrupted saying how many runs the journal holds.
+  void ThrowIfInterrupted() const;
 
   /// Executes one run (thread-safe; no shared state).
   std::string Execute(long long index) const { return ExecuteCampaignRun(spec_, options_, index); }
@@ -62,7 +64,9 @@ class CampaignSession {
 };
 
 /// Runs the session's pending runs on `threads` threads (0 = all hardware threads). Threads take the
-/// next pending index from a shared counter, so long and short runs balance out.
+/// next pending index from a shared counter, so long and short runs balance out. After SIGINT or
+/// SIGTERM (sim/interrupt.hpp) no new run starts, and Interrupted is thrown once those under way
+/// are journalled.
 void RunOnThreads(CampaignSession& session, int threads);
 
 /// A whole campaign in this process: session, threads, outputs.

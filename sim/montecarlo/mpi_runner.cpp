@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "fieldmodels/input_error.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 
 namespace magsim::mc {
@@ -54,7 +55,7 @@ void Master(CampaignSession& session, int ranks, int local_threads) {
   std::mutex queue_mutex;
   const auto next = [&]() -> long long {
     const std::lock_guard<std::mutex> lock(queue_mutex);
-    if (queue.empty()) return -1;
+    if (queue.empty() || InterruptRequested()) return -1;  // after Ctrl-C: stop every rank
     const long long i = queue.front();
     queue.pop_front();
     return i;
@@ -102,6 +103,7 @@ void Master(CampaignSession& session, int ranks, int local_threads) {
   }
   locals.clear();  // join
   if (failure) std::rethrow_exception(failure);
+  session.ThrowIfInterrupted();
 }
 
 }  // namespace

@@ -4,6 +4,8 @@ add_dependencies(field_cli_test magsim)  # runs the built binary
 magsim_add_test(scenario_config_test scenario_config_test.cpp LIBS magsim_sim)
 magsim_add_test(general_format_test general_format_test.cpp LIBS magsim_sim)
 magsim_add_test(progress_test progress_test.cpp LIBS magsim_sim)
+magsim_add_test(interrupt_test interrupt_test.cpp LIBS magsim_sim)
+add_dependencies(interrupt_test magsim)  # runs the built binary
 magsim_add_test(closed_loop_test closed_loop_test.cpp LIBS magsim_sim)
 magsim_add_test(montecarlo_test montecarlo_test.cpp LIBS magsim_montecarlo)
 add_dependencies(montecarlo_test magsim)  # one case runs the built binary

@@ -1,0 +1,25 @@
+#pragma once
+/// Ctrl-C (SIGINT) and SIGTERM as a request to stop cleanly: long jobs poll InterruptRequested()
+/// at safe points and throw Interrupted, so destructors remove temporary files and the directories
+/// a run created, and a campaign journals the runs it finished. A second signal kills at once (the
+/// handler is one-shot), which is still safe: outputs only ever appear complete.
+#include <stdexcept>
+#include <string>
+
+namespace magsim {
+
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Installs the one-shot handlers for SIGINT and SIGTERM (magsim's main does this).
+void InstallInterruptHandlers();
+/// True once a handled signal has arrived.
+bool InterruptRequested();
+/// The signal that arrived (0 if none); the exit status is 128 + it, as for a shell.
+int InterruptSignal();
+/// Throws Interrupted("interrupted by <SIGNAL>: <what>") if a signal has arrived.
+void ThrowIfInterrupted(const std::string& what);
+
+}  // namespace magsim

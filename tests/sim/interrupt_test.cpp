@@ -1,0 +1,77 @@
+// Ctrl-C (SIGINT) stops `magsim run` and `magsim mc` cleanly (sim/interrupt.hpp). Truth: the
+// exit status a shell gives a job killed by SIGINT (128 + 2), the directory listing (nothing left
+// of a run that was stopped; a campaign keeps its journal), and the messages the header promises.
+// Its own executable: the interrupt flag is process-wide and cannot be reset.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "sim/interrupt.hpp"
+#include "sim/run_command.hpp"
+#include "sim/scenario_config.hpp"
+#include "tests/fieldmodels/test_support.hpp"
+
+namespace magsim {
+namespace {
+
+namespace fs = std::filesystem;
+using magsim_test::ReadText;
+using magsim_test::ShellQuote;
+const std::string kPaperConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
+
+// `magsim <args>` sent SIGINT after `after_s` seconds; returns its exit status and stderr.
+std::pair<int, std::string> RunAndInterrupt(const std::string& args, const magsim_test::TempDir& dir, int after_s) {
+  const std::string err = dir.File("stderr.txt");
+  const std::string cmd = "timeout --preserve-status -s INT " + std::to_string(after_s) + " " +
+                          ShellQuote(magsim_test::MagsimBinary()) + " " + args + " >/dev/null 2>" + ShellQuote(err);
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(err)};
+}
+
+TEST(Interrupt, RunStopsWith130AndLeavesNothing) {
+  const magsim_test::TempDir dir;
+  const fs::path out = dir.path() / "new" / "run";
+  // 10⁷ s at 0.5 s steps takes ~20 s: the signal at 1 s always lands mid-run.
+  const auto [status, err] = RunAndInterrupt(
+      "run " + ShellQuote(kPaperConfig) + " --set duration_s=1e7 --output " + ShellQuote(out.string()), dir, 1);
+  EXPECT_EQ(status, 130) << err;
+  EXPECT_NE(err.find("interrupted by SIGINT: stopped at t = "), std::string::npos) << err;
+  EXPECT_NE(err.find("no output written"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir.path() / "new")) << "the stopped run left its directory or temporaries behind";
+}
+
+TEST(Interrupt, CampaignStopsWith130AndKeepsItsJournal) {
+  const magsim_test::TempDir dir;
+  const std::string spec = dir.Write("mc.yaml", "base: " + kPaperConfig +
+                                                    "\nruns: 100000\nseed: 1\ndispersions:\n"
+                                                    "  - {key: orbit.raan_deg, uniform: {min: 0, max: 360}}\n");
+  const fs::path out = dir.path() / "campaign";
+  const auto [status, err] = RunAndInterrupt(
+      "mc " + ShellQuote(spec) + " --threads 2 --output " + ShellQuote(out.string()), dir, 2);
+  EXPECT_EQ(status, 130) << err;
+  EXPECT_NE(err.find("runs of the shard are in the journal; continue with --resume"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(out / "journal.txt"));
+  EXPECT_FALSE(fs::exists(out / "runs.csv")) << "an interrupted campaign wrote its final outputs";
+}
+
+// In-process: once the signal has arrived, RunAndWrite stops at its first check (step 0) with
+// Interrupted, and the directory it created is gone.
+TEST(Interrupt, RunAndWriteThrowsInterruptedOnceTheSignalHasArrived) {
+  InstallInterruptHandlers();
+  ASSERT_FALSE(InterruptRequested());
+  std::raise(SIGINT);
+  ASSERT_TRUE(InterruptRequested());
+  EXPECT_EQ(InterruptSignal(), SIGINT);
+  const magsim_test::TempDir dir;
+  const fs::path out = dir.path() / "new";
+  EXPECT_THROW(RunAndWrite(LoadScenarioConfig(kPaperConfig, {"duration_s=600"}), out.string()), Interrupted);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace magsim
