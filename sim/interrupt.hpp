@@ -13,7 +13,8 @@ class Interrupted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Installs the one-shot handlers for SIGINT and SIGTERM (magsim's main does this).
+/// Installs the one-shot handlers for SIGINT and SIGTERM. Only `magsim run` and `magsim mc` do:
+/// the other commands are short, and Ctrl-C should end them (or a `field` reading stdin) at once.
 void InstallInterruptHandlers();
 /// True once a handled signal has arrived.
 bool InterruptRequested();

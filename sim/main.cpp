@@ -20,7 +20,6 @@ int main(int argc, char** argv) {
   magsim::AddRunSubcommand(app);
   magsim::AddMonteCarloSubcommand(app);
   magsim::AddStudySubcommand(app);
-  magsim::InstallInterruptHandlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

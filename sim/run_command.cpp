@@ -136,6 +136,7 @@ void AddRunSubcommand(CLI::App& app) {
       "significant digits: 9 by default, 17 = lossless), summary.json and summary.csv. Each file\n"
       "appears only when complete. The penalty is 100 (E_dipole - E_igrf) / E_igrf.");
   cmd->callback([o] {
+    InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/interrupt.hpp)
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
     const std::string dir = o->output.empty() ? "results/runs/" + config.name : o->output;
     RunOutputs outputs;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "fieldmodels/input_error.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/montecarlo/campaign.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/merge.hpp"
@@ -59,6 +60,7 @@ void AddMonteCarloSubcommand(CLI::App& app) {
     o->campaign.log_runs = {o->log_runs.begin(), o->log_runs.end()};
     o->campaign.progress = !o->quiet;
     const std::optional<long long> runs = o->runs != 0 ? std::optional<long long>(o->runs) : std::nullopt;
+    InstallInterruptHandlers();  // Ctrl-C: no new run starts, the journal keeps the finished ones
 #ifdef MAGSIM_WITH_MPI
     if (mc::LaunchedUnderMpi()) {
       mc::RunCampaignMpi(o->config, o->sets, runs, o->campaign);
