@@ -7,11 +7,13 @@
 /// of a dipole at the node (horizontal, northward) and at the northern apex (downward).
 #include <Eigen/Core>
 
+#include "constants.hpp"
+
 namespace magsim {
 
 struct SimplifiedDipoleParameters {
   double dipole_strength_Wb_m{7.9e15};  ///< μ_f [Wb·m] (paper Section 2.3)
-  double magnetic_tilt_rad{11.4 * 3.14159265358979323846 / 180.0};  ///< i_m − i [rad]
+  double magnetic_tilt_rad{11.4 * kPi / 180.0};  ///< i_m − i [rad]
 };
 
 /// B in the orbital frame [T] for an orbit of radius `semi_major_axis_m` and inclination

@@ -11,6 +11,7 @@
 #include "control/pd_controller.hpp"
 #include "dynamics/actuators.hpp"
 #include "dynamics/orbit.hpp"
+#include "fieldmodels/constants.hpp"
 #include "fieldmodels/time.hpp"
 
 namespace magsim {
@@ -71,8 +72,8 @@ struct LoopConfig {                    // one entry of `loops`
 };
 
 struct MetricsConfig {                 // section `metrics`
-  double settling_band_rad{0.1 * 3.14159265358979323846 / 180.0};   ///< |error| band for settling time [rad]
-  double convergence_tolerance_rad{1.0 * 3.14159265358979323846 / 180.0};  ///< final |error| for "converged" [rad]
+  double settling_band_rad{0.1 * kPi / 180.0};   ///< |error| band for settling time [rad]
+  double convergence_tolerance_rad{1.0 * kPi / 180.0};  ///< final |error| for "converged" [rad]
 };
 
 struct ScenarioConfig {

@@ -34,7 +34,7 @@ TEST(dynamics_orbit, SunSynchronousInclinationAt500km) {
   // Independent evaluation with literal CONVENTIONS.md constants (not the library's).
   const double a_m = 6378137.0 + 500e3;
   const double n_rad_s = std::sqrt(3.986004418e14 / (a_m * a_m * a_m));
-  const double required_rate_rad_s = 2.0 * 3.14159265358979323846 / (365.2421897 * kDay_s);
+  const double required_rate_rad_s = 2.0 * kPi / (365.2421897 * kDay_s);
   const double cos_i = -required_rate_rad_s / (1.5 * n_rad_s * 1.08262668e-3 * std::pow(6378137.0 / a_m, 2));
   const double expected_rad = std::acos(cos_i);
   const double inclination_rad = SunSynchronousInclination_rad(500e3);
