@@ -99,6 +99,36 @@ TEST(dynamics_rigid_body, AxisymmetricTorqueFreePrecessionMatchesAnalyticSolutio
   }
 }
 
+// Truth: the order of classic RK4. With the step halved, the global error at a fixed time falls
+// by 2⁴ = 16. The reference is the same integrator at dt/64, whose own error is 16³ ≈ 4000 times
+// smaller than the coarsest run's. The body tumbles fast (|w| ≈ 0.36 rad/s, full inertia, wheel
+// momentum, constant torques), so truncation error dominates round-off at every step size.
+TEST(dynamics_rigid_body, GlobalErrorConvergesAtFourthOrder) {
+  const RigidBodyPlant plant(FullInertia_kgm2());
+  RigidBodyState s0 = Tumbling();
+  s0.w_BI_B_rad_s = Eigen::Vector3d(0.3, -0.05, 0.2);
+  const Eigen::Vector3d T_B_Nm(0.01, -0.02, 0.005);
+  constexpr double kTau_wheel_Nm = 0.003, kEnd_s = 60.0;
+  const auto integrate = [&](double dt_s) {
+    RigidBodyState s = s0;
+    const int steps = static_cast<int>(std::lround(kEnd_s / dt_s));
+    for (int k = 0; k < steps; ++k) s = plant.Step(s, T_B_Nm, kTau_wheel_Nm, dt_s);
+    return s;
+  };
+  const RigidBodyState reference = integrate(1.0 / 64.0);
+  double previous_error = 0.0;
+  for (const double dt_s : {1.0, 0.5, 0.25}) {
+    const RigidBodyState s = integrate(dt_s);
+    const double error = (s.w_BI_B_rad_s - reference.w_BI_B_rad_s).norm() + s.q_IB.angularDistance(reference.q_IB);
+    if (previous_error > 0.0) {
+      const double ratio = previous_error / error;
+      EXPECT_GT(ratio, 15.0) << "dt = " << dt_s << " s";  // measured 16.08 (1 → 0.5 s), 16.09 (0.5 → 0.25 s)
+      EXPECT_LT(ratio, 17.0) << "dt = " << dt_s << " s";
+    }
+    previous_error = error;
+  }
+}
+
 TEST(dynamics_rigid_body, WheelTorqueSpinsUpBodyAndConservesTotalMomentum) {
   // Principal y axis, body at rest: w stays along y (w × H = 0), so I_y ẇ_y = τ_w and ḣ_w = −τ_w
   // give exactly w_y = τ t / I_y, h_w = −τ t, and H = I_y w_y + h_w = 0.
