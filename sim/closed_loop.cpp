@@ -62,34 +62,45 @@ double PenaltyPercent(double e_model, double e_reference) {
   return e_reference != 0.0 ? 100.0 * (e_model - e_reference) / e_reference : std::nan("");
 }
 
-RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const ProgressSink& progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double dt = c.step_s;
-  const long long steps = c.StepCount();
-  const int control_ratio = c.StepsPerControlSample();
-  const int log_ratio = sink ? c.StepsPerLogSample() : 0;
+namespace {
 
-  const CircularOrbit orbit(c.orbit);
-  const Eigen::Matrix3d inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-      c.spacecraft.inertia_kgm2.data()) * c.spacecraft.inertia_scale;
-  const RigidBodyPlant plant(inertia);
-  const DiscretePdController controller(c.controller.gains, dt * control_ratio);
-  const ActuatorLimits& limits = c.actuators;
+const ActuatorLimits& CheckedLimits(const ActuatorLimits& limits) {
   CheckActuatorLimits(limits);
-  const bool derivative_on_measurement = c.controller.derivative_on == "measurement";
-  const bool allocate_eq24 = c.allocation.method == "eq24";  // decided once, not per sample
-  const Eigen::Vector3d residual_dipole_B = ToVector(c.disturbances.residual_dipole_Am2);
-  const bool has_residual = residual_dipole_B.squaredNorm() > 0.0;
+  return limits;
+}
 
+// Everything a run builds before its first step; each constructor validates its part (InputError).
+// Built in place and never moved: the loops point into `model_field_I` and at `B_true_I`.
+struct ClosedLoopSetup {
+  explicit ClosedLoopSetup(const ScenarioConfig& c);
+  ClosedLoopSetup(const ClosedLoopSetup&) = delete;
+  ClosedLoopSetup& operator=(const ClosedLoopSetup&) = delete;
+
+  CircularOrbit orbit;
+  Eigen::Matrix3d inertia;
+  RigidBodyPlant plant;
+  DiscretePdController controller;
+  const ActuatorLimits& limits;
   // The truth and every distinct on-board model, each built once; a loop whose model is the truth
   // reuses the truth sample of the step. The loops point at these per-step fields (reserved: at
   // most one model per loop, so the pointers stay valid).
-  const FieldSource truth(c.truth, c);
-  Eigen::Vector3d B_true_I = Eigen::Vector3d::Zero();
+  FieldSource truth;
+  Eigen::Vector3d B_true_I{Eigen::Vector3d::Zero()};
   std::vector<std::unique_ptr<FieldSource>> models;
   std::vector<Eigen::Vector3d> model_field_I;
+  std::vector<Loop> loops;
+};
+
+ClosedLoopSetup::ClosedLoopSetup(const ScenarioConfig& c)
+    : orbit(c.orbit),
+      inertia(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(c.spacecraft.inertia_kgm2.data()) *
+              c.spacecraft.inertia_scale),
+      plant(inertia),
+      controller(c.controller.gains, c.step_s * c.StepsPerControlSample()),
+      limits(CheckedLimits(c.actuators)),
+      truth(c.truth, c),
+      loops(c.loops.size()) {
   model_field_I.reserve(c.loops.size());
-  std::vector<Loop> loops(c.loops.size());
   for (std::size_t i = 0; i < c.loops.size(); ++i) {
     Loop& L = loops[i];
     L.metrics.name = c.loops[i].name;
@@ -113,6 +124,39 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
     L.metrics.model_label = source->Label();
     L.metrics.model_file = source->file();
   }
+}
+
+}  // namespace
+
+ScenarioCheck CheckScenario(const ScenarioConfig& c) {
+  const ClosedLoopSetup setup(c);
+  ScenarioCheck check{setup.truth.Label(), setup.truth.file(), {}};
+  for (const Loop& L : setup.loops) check.loop_models.push_back(L.metrics.model_label);
+  return check;
+}
+
+RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const ProgressSink& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double dt = c.step_s;
+  const long long steps = c.StepCount();
+  const int control_ratio = c.StepsPerControlSample();
+  const int log_ratio = sink ? c.StepsPerLogSample() : 0;
+
+  ClosedLoopSetup setup(c);
+  const CircularOrbit& orbit = setup.orbit;
+  const Eigen::Matrix3d& inertia = setup.inertia;
+  const RigidBodyPlant& plant = setup.plant;
+  const DiscretePdController& controller = setup.controller;
+  const ActuatorLimits& limits = setup.limits;
+  const bool derivative_on_measurement = c.controller.derivative_on == "measurement";
+  const bool allocate_eq24 = c.allocation.method == "eq24";  // decided once, not per sample
+  const Eigen::Vector3d residual_dipole_B = ToVector(c.disturbances.residual_dipole_Am2);
+  const bool has_residual = residual_dipole_B.squaredNorm() > 0.0;
+  const FieldSource& truth = setup.truth;
+  Eigen::Vector3d& B_true_I = setup.B_true_I;
+  const std::vector<std::unique_ptr<FieldSource>>& models = setup.models;
+  std::vector<Eigen::Vector3d>& model_field_I = setup.model_field_I;
+  std::vector<Loop>& loops = setup.loops;
 
   // Initial state: attitude relative to O and rate relative to O (docs/CONVENTIONS.md).
   {

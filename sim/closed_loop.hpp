@@ -75,6 +75,16 @@ inline constexpr long long kProgressIntervalSteps = 1 << 16;
 /// model's validity, non-physical inertia). `sink` and `progress` may be empty.
 RunSummary RunClosedLoop(const ScenarioConfig& config, const SampleSink& sink = {}, const ProgressSink& progress = {});
 
+/// What a run would use, found without running it: every check RunClosedLoop makes before its
+/// first step (model files, validity over the whole run, inertia, gains, actuator limits).
+struct ScenarioCheck {
+  std::string truth_label;
+  std::string truth_model_file;
+  std::vector<std::string> loop_models;  ///< per loop, its model's label ("ideal ..." for the ideal loop)
+};
+/// Throws InputError exactly where RunClosedLoop would.
+ScenarioCheck CheckScenario(const ScenarioConfig& config);
+
 /// 100 (E_dipole − E_igrf) / E_igrf, NaN when E_igrf = 0.
 double PenaltyPercent(double e_model, double e_reference);
 

@@ -124,6 +124,7 @@ void AddRunSubcommand(CLI::App& app) {
     std::vector<std::string> sets;
     std::string output;
     bool quiet{false};
+    bool check{false};
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("run", "Run the closed-loop maneuver of a YAML scenario (ideal / dipole / igrf loops)");
@@ -131,6 +132,9 @@ void AddRunSubcommand(CLI::App& app) {
   cmd->add_option("--set", o->sets, "Override a key: --set orbit.altitude_km=600 (repeatable)");
   cmd->add_option("--output", o->output, "Output directory (default results/runs/<config-name>/)");
   cmd->add_flag("--quiet", o->quiet, "Do not print the effort table or the progress of long runs");
+  cmd->add_flag("--check", o->check,
+                "Validate the configuration (keys, model files, validity over the run) and print the resolved "
+                "scenario as JSON; run nothing, write no file");
   cmd->footer(
       "Writes <loop>.csv logs (a row every output.log_interval_s, numbers with output.log_digits\n"
       "significant digits: 9 by default, 17 = lossless), summary.json and summary.csv. Each file\n"
@@ -138,6 +142,10 @@ void AddRunSubcommand(CLI::App& app) {
   cmd->callback([o] {
     InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/interrupt.hpp)
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
+    if (o->check) {
+      WriteCheckJson(config, CheckScenario(config), std::cout);
+      return;
+    }
     const std::string dir = o->output.empty() ? "results/runs/" + config.name : o->output;
     RunOutputs outputs;
     const RunSummary summary = RunAndWrite(config, dir, &outputs, !o->quiet);

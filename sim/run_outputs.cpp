@@ -1,6 +1,8 @@
 #include "run_outputs.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "fieldmodels/constants.hpp"
@@ -20,6 +22,21 @@ std::vector<double> Degrees(const std::array<double, 3>& rad) {
   return {rad[0] * kRadToDeg, rad[1] * kRadToDeg, rad[2] * kRadToDeg};
 }
 std::vector<double> Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// A configured angle back in degrees as the user wrote it. rad·180/π is often a hair off
+// (30° → 29.999999999999996); the shortest decimal of at most 15 digits that converts to the
+// same radians (the loader multiplies by kDegToRad) is the value that was configured. Angles that
+// were computed, not typed, keep the plain product.
+double ConfiguredDegrees(double rad) {
+  const double deg = rad * kRadToDeg;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", deg);
+  const double typed = std::strtod(text, nullptr);
+  return typed * kDegToRad == rad ? typed : deg;
+}
+std::vector<double> ConfiguredDegrees(const std::array<double, 3>& rad) {
+  return {ConfiguredDegrees(rad[0]), ConfiguredDegrees(rad[1]), ConfiguredDegrees(rad[2])};
+}
 
 }  // namespace
 
@@ -111,6 +128,80 @@ Penalties ComputePenalties(const RunSummary& s) {
   return p;
 }
 
+namespace {
+
+// The resolved configuration, as the "scenario" member of the open object.
+void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string& truth_label,
+                       const std::string& truth_model_file) {
+  j.BeginObject("scenario");
+  j.String("epoch_utc", FormatUtcIso8601(c.epoch));
+  j.Number("epoch_decimal_year", DecimalYear(c.epoch));
+  j.Number("duration_s", c.duration_s);
+  j.Number("step_s", c.step_s);
+  j.Number("control_period_s", c.step_s * c.StepsPerControlSample());
+  j.Number("log_interval_s", c.log_interval_s);
+  j.Integer("log_digits", c.log_digits);
+  j.BeginObject("orbit");
+  j.Number("altitude_km", c.orbit.altitude_m / 1000.0);
+  j.Bool("sun_synchronous", c.orbit.sun_synchronous);
+  j.Number("inclination_deg", ConfiguredDegrees(c.orbit.inclination_rad));
+  j.Number("raan_deg", ConfiguredDegrees(c.orbit.raan_rad));
+  j.Number("arg_latitude_deg", ConfiguredDegrees(c.orbit.arg_latitude_rad));
+  j.Bool("j2_raan_drift", c.orbit.j2_raan_drift);
+  j.EndObject();
+  j.BeginObject("spacecraft");
+  j.Numbers("inertia_kgm2", std::vector<double>(c.spacecraft.inertia_kgm2.begin(), c.spacecraft.inertia_kgm2.end()));
+  j.Numbers("initial_attitude_deg", ConfiguredDegrees(c.spacecraft.initial_attitude_rad));
+  j.Numbers("initial_rate_deg_s", ConfiguredDegrees(c.spacecraft.initial_rate_rad_s));
+  j.Number("initial_wheel_momentum_Nms", c.spacecraft.initial_wheel_momentum_Nms);
+  j.EndObject();
+  j.BeginObject("controller");
+  static constexpr const char* kAxes[3] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    j.BeginObject(kAxes[i]);
+    j.Number("P", c.controller.gains[i].P);
+    j.Number("D_s", c.controller.gains[i].D_s);
+    j.Number("N_rad_s", c.controller.gains[i].N_rad_s);
+    j.EndObject();
+  }
+  j.String("derivative_on", c.controller.derivative_on);
+  j.EndObject();
+  j.BeginArray("commands");
+  for (const auto& cmd : c.commands) {
+    j.BeginObject();
+    j.Number("time_s", cmd.time_s);
+    j.Numbers("attitude_deg", ConfiguredDegrees(cmd.angles_rad));
+    j.EndObject();
+  }
+  j.EndArray();
+  j.BeginObject("actuators");
+  j.Number("rods_max_dipole_Am2", c.actuators.max_rod_dipole_Am2);
+  j.Number("wheel_max_torque_Nm", c.actuators.max_wheel_torque_Nm);
+  j.Number("wheel_max_momentum_Nms", c.actuators.max_wheel_momentum_Nms);
+  j.String("note", "null means unlimited");
+  j.EndObject();
+  j.BeginObject("allocation");
+  j.String("method", c.allocation.method);
+  j.Number("singular_fraction", c.allocation.singular_fraction);
+  j.Number("regularization", c.allocation.regularization);
+  j.EndObject();
+  j.BeginObject("disturbances");
+  j.Bool("gravity_gradient", c.disturbances.gravity_gradient);
+  j.Numbers("residual_dipole_Am2",
+            std::vector<double>(c.disturbances.residual_dipole_Am2.begin(), c.disturbances.residual_dipole_Am2.end()));
+  j.EndObject();
+  j.String("truth_model", truth_label);
+  j.String("truth_model_file", truth_model_file);
+  j.Bool("allow_outside_validity", c.allow_outside_validity);
+  j.BeginObject("metrics");
+  j.Number("settling_band_deg", ConfiguredDegrees(c.metrics.settling_band_rad));
+  j.Number("convergence_tolerance_deg", ConfiguredDegrees(c.metrics.convergence_tolerance_rad));
+  j.EndObject();
+  j.EndObject();
+}
+
+}  // namespace
+
 void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
   JsonWriter j(out);
   j.BeginObject();
@@ -153,71 +244,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   j.Number("dipole_effort", p.dipole_effort);
   j.Number("dipole_energy", p.dipole_energy);
   j.EndObject();
-  j.BeginObject("scenario");
-  j.String("epoch_utc", FormatUtcIso8601(c.epoch));
-  j.Number("epoch_decimal_year", DecimalYear(c.epoch));
-  j.Number("duration_s", c.duration_s);
-  j.Number("step_s", c.step_s);
-  j.Number("control_period_s", c.step_s * c.StepsPerControlSample());
-  j.Number("log_interval_s", c.log_interval_s);
-  j.Integer("log_digits", c.log_digits);
-  j.BeginObject("orbit");
-  j.Number("altitude_km", c.orbit.altitude_m / 1000.0);
-  j.Bool("sun_synchronous", c.orbit.sun_synchronous);
-  j.Number("inclination_deg", c.orbit.inclination_rad * kRadToDeg);
-  j.Number("raan_deg", c.orbit.raan_rad * kRadToDeg);
-  j.Number("arg_latitude_deg", c.orbit.arg_latitude_rad * kRadToDeg);
-  j.Bool("j2_raan_drift", c.orbit.j2_raan_drift);
-  j.EndObject();
-  j.BeginObject("spacecraft");
-  j.Numbers("inertia_kgm2", std::vector<double>(c.spacecraft.inertia_kgm2.begin(), c.spacecraft.inertia_kgm2.end()));
-  j.Numbers("initial_attitude_deg", Degrees(c.spacecraft.initial_attitude_rad));
-  j.Numbers("initial_rate_deg_s", Degrees(c.spacecraft.initial_rate_rad_s));
-  j.Number("initial_wheel_momentum_Nms", c.spacecraft.initial_wheel_momentum_Nms);
-  j.EndObject();
-  j.BeginObject("controller");
-  static constexpr const char* kAxes[3] = {"roll", "pitch", "yaw"};
-  for (int i = 0; i < 3; ++i) {
-    j.BeginObject(kAxes[i]);
-    j.Number("P", c.controller.gains[i].P);
-    j.Number("D_s", c.controller.gains[i].D_s);
-    j.Number("N_rad_s", c.controller.gains[i].N_rad_s);
-    j.EndObject();
-  }
-  j.String("derivative_on", c.controller.derivative_on);
-  j.EndObject();
-  j.BeginArray("commands");
-  for (const auto& cmd : c.commands) {
-    j.BeginObject();
-    j.Number("time_s", cmd.time_s);
-    j.Numbers("attitude_deg", Degrees(cmd.angles_rad));
-    j.EndObject();
-  }
-  j.EndArray();
-  j.BeginObject("actuators");
-  j.Number("rods_max_dipole_Am2", c.actuators.max_rod_dipole_Am2);
-  j.Number("wheel_max_torque_Nm", c.actuators.max_wheel_torque_Nm);
-  j.Number("wheel_max_momentum_Nms", c.actuators.max_wheel_momentum_Nms);
-  j.String("note", "null means unlimited");
-  j.EndObject();
-  j.BeginObject("allocation");
-  j.String("method", c.allocation.method);
-  j.Number("singular_fraction", c.allocation.singular_fraction);
-  j.Number("regularization", c.allocation.regularization);
-  j.EndObject();
-  j.BeginObject("disturbances");
-  j.Bool("gravity_gradient", c.disturbances.gravity_gradient);
-  j.Numbers("residual_dipole_Am2",
-            std::vector<double>(c.disturbances.residual_dipole_Am2.begin(), c.disturbances.residual_dipole_Am2.end()));
-  j.EndObject();
-  j.String("truth_model", s.truth_label);
-  j.String("truth_model_file", s.truth_model_file);
-  j.Bool("allow_outside_validity", c.allow_outside_validity);
-  j.BeginObject("metrics");
-  j.Number("settling_band_deg", c.metrics.settling_band_rad * kRadToDeg);
-  j.Number("convergence_tolerance_deg", c.metrics.convergence_tolerance_rad * kRadToDeg);
-  j.EndObject();
-  j.EndObject();
+  WriteScenarioJson(j, c, s.truth_label, s.truth_model_file);
   j.EndObject();
   j.End();
 }
@@ -237,6 +264,25 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
         << FormatDouble(L.wheel_effort_Nms) << ',' << FormatDouble(L.max_dipole_Am2) << ',' << L.rod_saturated_steps
         << ',' << L.wheel_saturated_steps << ',' << L.near_singular_steps << '\n';
   }
+}
+
+void WriteCheckJson(const ScenarioConfig& c, const ScenarioCheck& check, std::ostream& out) {
+  JsonWriter j(out);
+  j.BeginObject();
+  j.String("magsim_version", "0.1.0");
+  j.String("config_file", c.source_file);
+  j.Integer("steps", c.StepCount());
+  j.BeginArray("loops");
+  for (std::size_t i = 0; i < c.loops.size(); ++i) {
+    j.BeginObject();
+    j.String("name", c.loops[i].name);
+    j.String("model", check.loop_models[i]);
+    j.EndObject();
+  }
+  j.EndArray();
+  WriteScenarioJson(j, c, check.truth_label, check.truth_model_file);
+  j.EndObject();
+  j.End();
 }
 
 }  // namespace magsim

@@ -54,6 +54,9 @@ struct Penalties {
 Penalties ComputePenalties(const RunSummary& summary);
 
 void WriteSummaryJson(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);
+/// `magsim run --check`: the loops' models and the resolved configuration, as summary.json would
+/// echo them, for a run that has not been made.
+void WriteCheckJson(const ScenarioConfig& config, const ScenarioCheck& check, std::ostream& out);
 void WriteSummaryCsv(const RunSummary& summary, std::ostream& out);
 
 }  // namespace magsim

@@ -1,6 +1,8 @@
 # tests for sim/ (magsim_add_test)
 magsim_add_test(field_cli_test field_cli_test.cpp LIBS magsim_fieldmodels)
 add_dependencies(field_cli_test magsim)  # runs the built binary
+magsim_add_test(run_cli_test run_cli_test.cpp LIBS magsim_fieldmodels)
+add_dependencies(run_cli_test magsim)
 magsim_add_test(scenario_config_test scenario_config_test.cpp LIBS magsim_sim)
 magsim_add_test(general_format_test general_format_test.cpp LIBS magsim_sim)
 magsim_add_test(progress_test progress_test.cpp LIBS magsim_sim)

@@ -205,5 +205,26 @@ TEST(ClosedLoop, LoopLogsOfAnEarlierRunAreKeptAndReported) {
   EXPECT_TRUE(third.stale_logs.empty());
 }
 
+// `magsim run --check` reports what the run would use. Truth: the summary.json of the same
+// configuration actually run — its loop models and its whole "scenario" echo must match — and
+// the refusal of an invalid run is the one RunAndWrite gives.
+TEST(ClosedLoop, CheckReportsWhatTheRunUses) {
+  const magsim_test::TempDir dir;
+  const ScenarioConfig c = Short({"output.log_interval_s=0"});
+  std::ostringstream check;
+  WriteCheckJson(c, CheckScenario(c), check);
+  RunAndWrite(c, dir.path().string());
+  const std::string summary = ReadText((dir.path() / "summary.json").string());
+  const std::string checked = check.str();
+  const auto scenario_of = [](const std::string& json) { return json.substr(json.find("\"scenario\": {")); };
+  EXPECT_EQ(scenario_of(checked), scenario_of(summary));
+  for (const char* model : {"\"model\": \"IGRF12 dipole (n = 1)\"", "\"model\": \"IGRF12 reference (n = 13)\""}) {
+    EXPECT_NE(checked.find(model), std::string::npos) << model << "\n" << checked;
+    EXPECT_NE(summary.find(model), std::string::npos) << model;
+  }
+  EXPECT_THROW(CheckScenario(Short({"epoch=2021-01-01T00:00:00Z"})), InputError);
+  EXPECT_THROW(CheckScenario(Short({"spacecraft.inertia_kgm2=[30, -40, 20]"})), InputError);
+}
+
 }  // namespace
 }  // namespace magsim
