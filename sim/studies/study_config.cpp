@@ -39,6 +39,21 @@ std::shared_ptr<const ModelSet> LoadStudyModels(YamlReader& r, const std::string
   }
 }
 
+namespace {
+
+// "[lower, upper]" for messages. Appended piece by piece: GCC 12 gives a false -Wrestrict warning
+// for `"[" + std::string&&` once inlined here.
+std::string Interval(double lower, double upper) {
+  std::string text = "[";
+  text += FormatDouble(lower);
+  text += ", ";
+  text += FormatDouble(upper);
+  text += "]";
+  return text;
+}
+
+}  // namespace
+
 std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from, double to, double step,
                               double lower, double upper, std::size_t max_count) {
   YamlReader s = r.Section(key);
@@ -46,8 +61,7 @@ std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from
   to = s.Number("to", to);
   step = s.Number("step", step);
   s.RejectUnknownKeys();
-  const std::string bounds = "[" + FormatDouble(lower) + ", " + FormatDouble(upper) + "]";
-  s.Require(std::isfinite(from) && from >= lower && from <= upper, "from", "must be within " + bounds);
+  s.Require(std::isfinite(from) && from >= lower && from <= upper, "from", "must be within " + Interval(lower, upper));
   s.Require(std::isfinite(to) && to >= from && to <= upper, "to", "must be within [from, " + FormatDouble(upper) + "]");
   s.Require(std::isfinite(step) && step > 0.0, "step", "must be > 0");
   const double steps = std::round((to - from) / step);
@@ -62,7 +76,7 @@ std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from
 double ReadBounded(YamlReader& r, const std::string& key, double fallback, double lower, double upper) {
   const double v = r.Number(key, fallback);
   r.Require(std::isfinite(v) && v >= lower && v <= upper, key,
-            "must be within [" + FormatDouble(lower) + ", " + FormatDouble(upper) + "]");
+            "must be within " + Interval(lower, upper));
   return v;
 }
 
