@@ -15,7 +15,9 @@ void InstallInterruptHandlers() {
   struct sigaction action {};
   action.sa_handler = OnSignal;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;  // one-shot: the second Ctrl-C gets the default action
+  // One-shot: the second Ctrl-C gets the default action. SA_RESTART: a write(2) of the journal or a
+  // log that the signal lands in is resumed rather than failing with EINTR; the flag is polled.
+  action.sa_flags = SA_RESETHAND | SA_RESTART;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
