@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -11,8 +13,13 @@ namespace magsim {
 
 AtomicOutputFile::AtomicOutputFile(std::string path)
     : path_(std::move(path)), temp_path_(path_ + ".tmp." + std::to_string(::getpid())) {
+  errno = 0;
   out_.open(temp_path_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw InputError(path_ + ": cannot create output file (" + temp_path_ + ")");
+  if (!out_) {
+    // ofstream keeps no reason; errno from the failed open(2) does (e.g. "No such file or directory").
+    const std::string reason = errno != 0 ? std::strerror(errno) : "unknown reason";
+    throw InputError(path_ + ": cannot create the output file: " + reason + " (while creating " + temp_path_ + ")");
+  }
 }
 
 AtomicOutputFile::~AtomicOutputFile() {

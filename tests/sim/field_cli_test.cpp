@@ -207,6 +207,14 @@ TEST(FieldCli, BadOptionsAreErrors) {
                                                         dir);
   EXPECT_EQ(no_input.exit_code, 2);
   EXPECT_TRUE(Contains(no_input.err, dir.File("absent.csv"))) << no_input.err;
+  // An --output in a directory that does not exist: the path and the system's reason.
+  const std::string in = dir.Write("points.csv", csv);
+  const std::string unwritable = dir.File("no_such_dir/out.csv");
+  const CommandResult no_dir = magsim_test::RunMagsim(
+      "field " + ModelArg("igrf/IGRF14.SHC") + " --input " + ShellQuote(in) + " --output " + ShellQuote(unwritable), dir);
+  EXPECT_EQ(no_dir.exit_code, 2);
+  EXPECT_TRUE(Contains(no_dir.err, unwritable + ": cannot create the output file: No such file or directory"))
+      << no_dir.err;
   // A valid truncation runs.
   const CommandResult dipole = RunField(dir, ModelArg("igrf/IGRF14.SHC") + " --kind dipole", csv);
   EXPECT_EQ(dipole.exit_code, 0) << dipole.err;
