@@ -41,7 +41,8 @@ void AddMonteCarloSubcommand(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress display");
   cmd->footer(
       "Writes DIR/journal.txt while running (one line per finished run; --resume continues from it),\n"
-      "then runs.csv, summary.json and histogram.csv. Results depend only on (seed, run index).");
+      "then runs.csv, summary.json and histogram.csv. Results depend only on (seed, run index).\n"
+      "Ctrl-C: no new run starts, the runs under way are journalled, exit status 130; --resume continues.");
 
   CLI::App* merge = cmd->add_subcommand("merge", "Combine the output directories of shards into one campaign");
   merge->add_option("inputs", o->merge_inputs, "Shard output directories")->required();
