@@ -36,9 +36,12 @@ std::pair<int, std::string> RunAndInterrupt(const std::string& args, const magsi
 TEST(Interrupt, RunStopsWith130AndLeavesNothing) {
   const magsim_test::TempDir dir;
   const fs::path out = dir.path() / "new" / "run";
-  // 10⁷ s at 0.5 s steps takes ~20 s: the signal at 1 s always lands mid-run.
-  const auto [status, err] = RunAndInterrupt(
-      "run " + ShellQuote(kPaperConfig) + " --set duration_s=1e7 --output " + ShellQuote(out.string()), dir, 1);
+  // 10⁷ s at 0.5 s steps takes ~20 s: the signal at 1 s always lands mid-run, with the log
+  // writer busy (a row per 100 s keeps the temporaries small).
+  const auto [status, err] = RunAndInterrupt("run " + ShellQuote(kPaperConfig) +
+                                                 " --set duration_s=1e7 --set output.log_interval_s=100 --output " +
+                                                 ShellQuote(out.string()),
+                                             dir, 1);
   EXPECT_EQ(status, 130) << err;
   EXPECT_NE(err.find("interrupted by SIGINT: stopped at t = "), std::string::npos) << err;
   EXPECT_NE(err.find("no output written"), std::string::npos) << err;
