@@ -1,13 +1,38 @@
 #include "interrupt.hpp"
 
+#include <atomic>
 #include <csignal>
+#include <ctime>
 
 namespace magsim {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
+std::atomic<long long> g_first_signal_ms{0};  // lock-free, hence usable in a handler
+static_assert(std::atomic<long long>::is_always_lock_free);
 
-extern "C" void OnSignal(int sig) { g_signal = sig; }
+// A repeat within this time is the same request delivered twice: `timeout`, for one, signals both
+// the child and its process group.
+constexpr long long kRepeatIsNewRequest_ms = 500;
+
+long long MonotonicMs() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  return static_cast<long long>(now.tv_sec) * 1000 + now.tv_nsec / 1000000;
+}
+
+extern "C" void OnSignal(int sig) {
+  const long long now_ms = MonotonicMs();
+  if (g_signal == 0) {
+    g_first_signal_ms = now_ms;
+    g_signal = sig;
+    return;
+  }
+  if (now_ms - g_first_signal_ms >= kRepeatIsNewRequest_ms) {  // the user insists: stop now
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 }  // namespace
 
@@ -15,9 +40,9 @@ void InstallInterruptHandlers() {
   struct sigaction action {};
   action.sa_handler = OnSignal;
   sigemptyset(&action.sa_mask);
-  // One-shot: the second Ctrl-C gets the default action. SA_RESTART: a write(2) of the journal or a
-  // log that the signal lands in is resumed rather than failing with EINTR; the flag is polled.
-  action.sa_flags = SA_RESETHAND | SA_RESTART;
+  // SA_RESTART: a write(2) of the journal or a log that the signal lands in is resumed rather than
+  // failing with EINTR; the flag is polled.
+  action.sa_flags = SA_RESTART;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }

@@ -1,8 +1,9 @@
 #pragma once
 /// Ctrl-C (SIGINT) and SIGTERM as a request to stop cleanly: long jobs poll InterruptRequested()
 /// at safe points and throw Interrupted, so destructors remove temporary files and the directories
-/// a run created, and a campaign journals the runs it finished. A second signal kills at once (the
-/// handler is one-shot), which is still safe: outputs only ever appear complete.
+/// a run created, and a campaign journals the runs it finished. A second signal more than half a
+/// second after the first kills at once (a repeat within that time is the same request delivered
+/// twice). Killing is still safe: outputs only ever appear complete.
 #include <stdexcept>
 #include <string>
 
@@ -13,7 +14,7 @@ class Interrupted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Installs the one-shot handlers for SIGINT and SIGTERM. Only `magsim run` and `magsim mc` do:
+/// Installs the handlers for SIGINT and SIGTERM. Only `magsim run` and `magsim mc` do:
 /// the other commands are short, and Ctrl-C should end them (or a `field` reading stdin) at once.
 void InstallInterruptHandlers();
 /// True once a handled signal has arrived.
