@@ -56,13 +56,6 @@ struct CommandSchedule {
   }
 };
 
-}  // namespace
-
-double PenaltyPercent(double e_model, double e_reference) {
-  return e_reference != 0.0 ? 100.0 * (e_model - e_reference) / e_reference : std::nan("");
-}
-
-namespace {
 
 const ActuatorLimits& CheckedLimits(const ActuatorLimits& limits) {
   CheckActuatorLimits(limits);
@@ -127,6 +120,10 @@ ClosedLoopSetup::ClosedLoopSetup(const ScenarioConfig& c)
 }
 
 }  // namespace
+
+double PenaltyPercent(double e_model, double e_reference) {
+  return e_reference != 0.0 ? 100.0 * (e_model - e_reference) / e_reference : std::nan("");
+}
 
 ScenarioCheck CheckScenario(const ScenarioConfig& c) {
   const ClosedLoopSetup setup(c);
