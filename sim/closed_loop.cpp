@@ -56,7 +56,6 @@ struct CommandSchedule {
   }
 };
 
-
 const ActuatorLimits& CheckedLimits(const ActuatorLimits& limits) {
   CheckActuatorLimits(limits);
   return limits;
