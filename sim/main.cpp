@@ -2,6 +2,7 @@
 // own file and registers itself here.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -11,11 +12,12 @@
 #include "sim/montecarlo/mc_command.hpp"
 #include "sim/run_command.hpp"
 #include "sim/studies/study_command.hpp"
+#include "sim/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"magsim — closed-loop magnetic attitude-control simulator for LEO spacecraft"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "magsim 0.1.0");
+  app.set_version_flag("--version", std::string("magsim ") + magsim::kMagsimVersion);
   magsim::AddFieldSubcommand(app);
   magsim::AddRunSubcommand(app);
   magsim::AddMonteCarloSubcommand(app);

@@ -7,6 +7,7 @@
 
 #include "fieldmodels/constants.hpp"
 #include "sim/json_writer.hpp"
+#include "sim/version.hpp"
 
 namespace magsim {
 namespace {
@@ -130,6 +131,13 @@ Penalties ComputePenalties(const RunSummary& s) {
 
 namespace {
 
+// The members summary.json and `run --check` both start with.
+void WriteRunHeaderJson(JsonWriter& j, const ScenarioConfig& c, long long steps) {
+  j.String("magsim_version", kMagsimVersion);
+  j.String("config_file", c.source_file);
+  j.Integer("steps", steps);
+}
+
 // The resolved configuration, as the "scenario" member of the open object.
 void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string& truth_label,
                        const std::string& truth_model_file) {
@@ -205,9 +213,7 @@ void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string
 void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
   JsonWriter j(out);
   j.BeginObject();
-  j.String("magsim_version", "0.1.0");
-  j.String("config_file", c.source_file);
-  j.Integer("steps", s.steps);
+  WriteRunHeaderJson(j, c, s.steps);
   j.Number("wall_time_s", s.wall_time_s);
   j.BeginArray("loops");
   for (const LoopMetrics& L : s.loops) {
@@ -269,9 +275,7 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
 void WriteCheckJson(const ScenarioConfig& c, const ScenarioCheck& check, std::ostream& out) {
   JsonWriter j(out);
   j.BeginObject();
-  j.String("magsim_version", "0.1.0");
-  j.String("config_file", c.source_file);
-  j.Integer("steps", c.StepCount());
+  WriteRunHeaderJson(j, c, c.StepCount());
   j.BeginArray("loops");
   for (std::size_t i = 0; i < c.loops.size(); ++i) {
     j.BeginObject();
