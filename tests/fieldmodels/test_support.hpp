@@ -161,12 +161,14 @@ struct CommandResult {
 
 /// Runs `magsim <args>` through the shell (args are inserted verbatim: quote paths with ShellQuote),
 /// stdin from `stdin_path` (or /dev/null), stdout/stderr captured through files in `dir`.
-inline CommandResult RunMagsim(const std::string& args, const TempDir& dir, const std::string& stdin_path = "") {
+/// `launcher` goes before the binary, e.g. "timeout --preserve-status -s INT 1".
+inline CommandResult RunMagsim(const std::string& args, const TempDir& dir, const std::string& stdin_path = "",
+                               const std::string& launcher = "") {
   static std::atomic<int> counter{0};
   const int k = counter++;
   const std::string out = dir.File("cmd" + std::to_string(k) + ".stdout");
   const std::string err = dir.File("cmd" + std::to_string(k) + ".stderr");
-  const std::string cmd = ShellQuote(MagsimBinary()) + " " + args + " <" +
+  const std::string cmd = (launcher.empty() ? "" : launcher + " ") + ShellQuote(MagsimBinary()) + " " + args + " <" +
                           ShellQuote(stdin_path.empty() ? std::string("/dev/null") : stdin_path) + " >" + ShellQuote(out) +
                           " 2>" + ShellQuote(err);
   const int status = std::system(cmd.c_str());

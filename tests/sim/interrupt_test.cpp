@@ -4,10 +4,7 @@
 // Its own executable: the interrupt flag is process-wide and cannot be reset.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <csignal>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -20,17 +17,14 @@ namespace magsim {
 namespace {
 
 namespace fs = std::filesystem;
-using magsim_test::ReadText;
 using magsim_test::ShellQuote;
 const std::string kPaperConfig = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
 
 // `magsim <args>` sent SIGINT after `after_s` seconds; returns its exit status and stderr.
 std::pair<int, std::string> RunAndInterrupt(const std::string& args, const magsim_test::TempDir& dir, int after_s) {
-  const std::string err = dir.File("stderr.txt");
-  const std::string cmd = "timeout --preserve-status -s INT " + std::to_string(after_s) + " " +
-                          ShellQuote(magsim_test::MagsimBinary()) + " " + args + " >/dev/null 2>" + ShellQuote(err);
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(err)};
+  const magsim_test::CommandResult r =
+      magsim_test::RunMagsim(args, dir, "", "timeout --preserve-status -s INT " + std::to_string(after_s));
+  return {r.exit_code, r.err};
 }
 
 TEST(Interrupt, RunStopsWith130AndLeavesNothing) {
