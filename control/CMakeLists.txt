@@ -1,7 +1,13 @@
-# control: filtered PD law (paper Section 4.5) and actuator allocation (paper Eq. 24, least squares)
+# control: filtered PD law (paper Section 4.5), actuator allocation (paper Eq. 24, least squares),
+# B-dot laws and their gain, wheel unloading, rod limits and the flight-mode sequencer (issue 11)
 add_library(magsim_control
   pd_controller.cpp
   allocation.cpp
+  rod_limits.cpp
+  bdot.cpp
+  bdot_gain.cpp
+  unloading.cpp
+  mode_sequencer.cpp
 )
 # Repo root on the include path: headers read "control/…"; fieldmodels/input_error.hpp is header-only.
 target_include_directories(magsim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
