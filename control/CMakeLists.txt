@@ -8,6 +8,7 @@ add_library(magsim_control
   bdot_gain.cpp
   unloading.cpp
   mode_sequencer.cpp
+  flight_modes.cpp
 )
 # Repo root on the include path: headers read "control/…"; fieldmodels/input_error.hpp is header-only.
 target_include_directories(magsim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

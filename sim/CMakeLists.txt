@@ -4,6 +4,7 @@ add_library(magsim_sim
   yaml_reader.cpp
   field_command.cpp
   scenario_config.cpp
+  flight_mode_config.cpp
   field_source.cpp
   closed_loop.cpp
   general_format.cpp

@@ -3,8 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "control/allocation.hpp"
+#include "control/bdot_gain.hpp"
+#include "control/flight_modes.hpp"
 #include "control/pd_controller.hpp"
 #include "dynamics/actuators.hpp"
 #include "dynamics/attitude.hpp"
@@ -45,6 +48,9 @@ struct Loop {
   bool alive{true};
   double last_unsettled_time_s{0.0};
   bool ever_unsettled{false};
+  // Flight modes (config `modes`/`unloading`); empty: today's single PD mode, untouched.
+  std::optional<FlightModes> modes;
+  FlightModeDecision mode_decision;  ///< held from the last control sample
 };
 
 struct CommandSchedule {
@@ -81,7 +87,37 @@ struct ClosedLoopSetup {
   std::vector<std::unique_ptr<FieldSource>> models;
   std::vector<Eigen::Vector3d> model_field_I;
   std::vector<Loop> loops;
+  double bdot_gain{std::nan("")};  ///< resolved B-dot gain (k* for avanzini_giulietti); NaN without bdot
 };
+
+// k* = 2 n (1 + sin ξ_m) J_min (control/bdot_gain.hpp) for this scenario: ξ_m between the orbit
+// normal at the epoch and the truth model's degree-1 dipole axis rotated to I at the epoch.
+double ResolveAvanziniGiuliettiGain(const ScenarioConfig& c, const CircularOrbit& orbit, const Eigen::Matrix3d& inertia,
+                                    const FieldSource& truth) {
+  const CircularOrbit::State s0 = orbit.At(0.0);
+  const Eigen::Vector3d g1 = truth.DegreeOneAtEpoch_nT();
+  const Eigen::Vector3d axis_I = R_IE(GreenwichMeanSiderealAngle(c.epoch)) * DipoleAxis_E(g1[0], g1[1], g1[2]);
+  const double xi_m = OrbitToMagneticEquatorAngle_rad(s0.r_I_m.cross(s0.v_I_m_s), axis_I);
+  return AvanziniGiuliettiGain_Nms(orbit.mean_motion_rad_s(), SmallestPrincipalInertia_kgm2(inertia), xi_m);
+}
+
+// The flight-mode stage of every loop, decided once: the mode list (one pd mode when only
+// `unloading` is given), the B-dot law with its resolved gain, the rods it commands.
+void MakeFlightModes(const ScenarioConfig& c, ClosedLoopSetup& setup) {
+  const FlightModesConfig& f = c.flight;
+  if (f.modes.empty() && !f.unloading) return;
+  std::vector<ModeSpec> modes = f.modes;
+  if (modes.empty()) modes.push_back(ModeSpec{"pd", ModeLaw::kPd});
+  const double period_s = c.step_s * c.StepsPerControlSample();
+  BdotParameters bdot{f.bdot.variant, f.bdot.gain, period_s};
+  if (f.HasBdot()) {
+    if (f.bdot.gain_avanzini_giulietti) bdot.gain = ResolveAvanziniGiuliettiGain(c, setup.orbit, setup.inertia, setup.truth);
+    setup.bdot_gain = f.bdot.variant == BdotVariant::kBangBang ? std::nan("") : bdot.gain;
+  }
+  RodSet rods;  // today's rods: x and z, one limit
+  rods.max_dipole_Am2 = Eigen::Vector3d::Constant(c.actuators.max_rod_dipole_Am2);
+  for (Loop& L : setup.loops) L.modes.emplace(ModeSequencer(modes, period_s), bdot, rods, f.unloading);
+}
 
 ClosedLoopSetup::ClosedLoopSetup(const ScenarioConfig& c)
     : orbit(c.orbit),
@@ -116,6 +152,7 @@ ClosedLoopSetup::ClosedLoopSetup(const ScenarioConfig& c)
     L.metrics.model_label = source->Label();
     L.metrics.model_file = source->file();
   }
+  MakeFlightModes(c, *this);
 }
 
 }  // namespace
@@ -126,7 +163,7 @@ double PenaltyPercent(double e_model, double e_reference) {
 
 ScenarioCheck CheckScenario(const ScenarioConfig& c) {
   const ClosedLoopSetup setup(c);
-  ScenarioCheck check{setup.truth.Label(), setup.truth.file(), {}};
+  ScenarioCheck check{setup.truth.Label(), setup.truth.file(), {}, setup.bdot_gain};
   for (const Loop& L : setup.loops) check.loop_models.push_back(L.metrics.model_label);
   return check;
 }
@@ -177,6 +214,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   std::size_t command_cursor = 0;
   OrbitSample sample;
   const double settle_band = c.metrics.settling_band_rad;
+  const Eigen::Vector3d w_OI_O_rad_s = w_OI_O(orbit.mean_motion_rad_s());
 
   for (long long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * dt;  // integer tick → time, no accumulated sum
@@ -212,16 +250,35 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
       const Eigen::Vector3d B_true_B = R_BI * B_true_I;
 
       if (last) {
+        const std::size_t mode = L.modes ? L.modes->sequencer().active() : 0;
         L.metrics.final_attitude_rad = {attitude.x(), attitude.y(), attitude.z()};
         L.metrics.final_error_rad = {error.x(), error.y(), error.z()};
         if (log_ratio > 0 && k % log_ratio == 0) {
           sink(li, {t, L.metrics.final_attitude_rad, L.body.w_BI_B_rad_s, L.T_c_B, Eigen::Vector3d::Zero(),
-                    Eigen::Vector3d::Zero(), 0.0, L.body.wheel_momentum_Nms, L.B_model_B, B_true_B});
+                    Eigen::Vector3d::Zero(), 0.0, L.body.wheel_momentum_Nms, L.B_model_B, B_true_B, mode});
         }
         continue;
       }
 
-      if (control_sample) {
+      if (control_sample && L.modes) {
+        // The flight-mode stage. Until the sensing stage exists, the B-dot law reads the true field in
+        // body axes (a perfect magnetometer); unloading uses the allocation's field.
+        const Eigen::Vector3d w_BO_B = L.body.w_BI_B_rad_s - R_BO * w_OI_O_rad_s;
+        const Eigen::Vector3d B_used_B = L.B_model_I ? Eigen::Vector3d(R_BI * *L.B_model_I) : B_true_B;
+        L.mode_decision = L.modes->Sample(k / control_ratio, {B_true_B, L.body.w_BI_B_rad_s.norm(), w_BO_B.norm(),
+                                                              L.body.wheel_momentum_Nms, B_used_B});
+        // A pd mode starts its filter as a run does at t = 0 (see the initial state above).
+        if (L.mode_decision.restart_pd) L.pd.filter_rad = derivative_on_measurement ? Eigen::Vector3d(-attitude) : Eigen::Vector3d::Zero();
+      }
+      const bool detumbling = L.modes && L.mode_decision.law == ModeLaw::kBdot;
+      if (control_sample && detumbling) {
+        // B-dot: no torque demand, the wheel holds its speed, the rods fly the law's dipole.
+        L.T_c_B.setZero();
+        L.m_cmd_B = L.mode_decision.m_direct_B_Am2;
+        L.tau_w_cmd = 0.0;
+        L.near_singular = false;
+        if (L.B_model_I) L.B_model_B = R_BI * *L.B_model_I;
+      } else if (control_sample) {
         // With the derivative on the measurement the filter runs on −attitude; shifting its state
         // by the command makes DiscretePdController's (e − x) equal (−attitude − x_measured).
         PdState shifted = L.pd;
@@ -239,12 +296,13 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
           L.m_cmd_B = a.m_B_Am2;
           L.tau_w_cmd = a.tau_wheel_Nm;
           L.near_singular = a.near_singular;
+          if (L.modes) L.m_cmd_B += L.mode_decision.m_direct_B_Am2;  // unloading; limits apply to the sum
         }
       }
 
       Eigen::Vector3d T_ext_B, tau_B, m_B = Eigen::Vector3d::Zero();
       double tau_w = 0.0;
-      if (!L.B_model_I) {  // the ideal loop
+      if (!L.B_model_I && !detumbling) {  // the ideal loop (it detumbles through the rods like the others)
         T_ext_B = L.T_c_B;
         tau_B = L.T_c_B;
       } else {
@@ -260,7 +318,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
       }
       if (log_ratio > 0 && k % log_ratio == 0) {
         sink(li, {t, {attitude.x(), attitude.y(), attitude.z()}, L.body.w_BI_B_rad_s, L.T_c_B, tau_B, m_B, tau_w,
-                  L.body.wheel_momentum_Nms, L.B_model_B, B_true_B});
+                  L.body.wheel_momentum_Nms, L.B_model_B, B_true_B, L.modes ? L.modes->sequencer().active() : 0});
       }
       if (c.disturbances.gravity_gradient) T_ext_B += GravityGradientTorque_B_Nm(inertia, R_BI * sample.r_I_m);
       if (has_residual) T_ext_B += residual_dipole_B.cross(B_true_B);
@@ -287,6 +345,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   summary.truth_label = truth.Label();
   summary.truth_model_file = truth.file();
   summary.steps = steps;
+  summary.bdot_gain_resolved = setup.bdot_gain;
   for (Loop& L : loops) {
     LoopMetrics& M = L.metrics;
     M.final_wheel_momentum_Nms = L.body.wheel_momentum_Nms;
@@ -298,6 +357,14 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
     M.converged = L.alive && worst <= c.metrics.convergence_tolerance_rad;
     if (!L.alive) {
       M.settling_time_s = std::nan("");
+    }
+    if (L.modes && !c.flight.modes.empty()) {
+      M.modes = L.modes->sequencer().history();
+      for (const ModeInterval& m : M.modes) {
+        if (c.flight.modes[m.mode].law != ModeLaw::kBdot) continue;
+        M.detumble_time_s = m.end_s;  // NaN when it never ended
+        break;
+      }
     }
     summary.loops.push_back(M);
   }

@@ -10,12 +10,14 @@
 ///   4. adds disturbances and advances its rigid body one RK4 step,
 ///   5. accumulates its effort integrals (rectangle rule: inputs are constant over a step).
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "control/mode_sequencer.hpp"
 #include "sim/scenario_config.hpp"
 
 namespace magsim {
@@ -32,6 +34,7 @@ struct LoopSample {
   double wheel_momentum_Nms;
   Eigen::Vector3d B_model_B_T;           ///< the loop's model field in body axes (ideal: NaN)
   Eigen::Vector3d B_true_B_T;
+  std::size_t mode{0};                   ///< index of the active flight mode (config `modes`; 0 without)
 };
 
 struct LoopMetrics {
@@ -54,6 +57,9 @@ struct LoopMetrics {
   long long near_singular_steps{0};
   double settling_time_s{0.0};           ///< after it, max|error| ≤ settling band; NaN if never settled
   bool converged{false};                 ///< max|final error| ≤ convergence tolerance
+  /// Flown modes {mode index, start_s, end_s (NaN: still active at the end)}; empty without `modes`.
+  std::vector<ModeInterval> modes;
+  double detumble_time_s{std::nan("")};  ///< end of the first bdot mode; NaN if it never ended or none
 };
 
 struct RunSummary {
@@ -62,6 +68,7 @@ struct RunSummary {
   std::string truth_model_file;
   long long steps{0};
   double wall_time_s{0.0};
+  double bdot_gain_resolved{std::nan("")};  ///< the B-dot gain flown (k* when avanzini_giulietti); NaN without bdot
 };
 
 /// Called for every logged sample; loop_index follows the configuration's `loops` order.
@@ -81,6 +88,7 @@ struct ScenarioCheck {
   std::string truth_label;
   std::string truth_model_file;
   std::vector<std::string> loop_models;  ///< per loop, its model's label ("ideal ..." for the ideal loop)
+  double bdot_gain_resolved{std::nan("")};  ///< as RunSummary
 };
 /// Throws InputError exactly where RunClosedLoop would.
 ScenarioCheck CheckScenario(const ScenarioConfig& config);

@@ -41,6 +41,13 @@ Eigen::Vector3d FieldSource::Field_I_T(const OrbitSample& s) const {
 
 std::string FieldSource::file() const { return harmonic_ ? harmonic_->model().source_path() : ""; }
 
+Eigen::Vector3d FieldSource::DegreeOneAtEpoch_nT() const {
+  if (!harmonic_) return Eigen::Vector3d::Zero();
+  // The constructor checked the epoch against the validity window; extrapolating is what the run does.
+  const GaussCoefficients g = harmonic_->model().At(harmonic_->decimal_year(), ValidityPolicy::kWarnAndExtrapolate);
+  return {g.g(1, 0), g.g(1, 1), g.h(1, 1)};
+}
+
 std::string FieldSource::Label() const {
   return harmonic_ ? harmonic_->Label() : std::string("simplified dipole (paper Eq. 15)");
 }

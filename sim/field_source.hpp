@@ -33,6 +33,9 @@ class FieldSource {
   /// Resolved coefficient file ("" for the simplified dipole).
   std::string file() const;
   std::string Label() const;
+  /// The degree-1 Gauss coefficients (g10, g11, h11) at the epoch [nT] (the dipole axis of the
+  /// B-dot gain k*); zeros for the simplified dipole, which has no coefficient file.
+  Eigen::Vector3d DegreeOneAtEpoch_nT() const;
 
  private:
   FieldSpec spec_;

@@ -241,6 +241,7 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
     m.Require(c.metrics.convergence_tolerance_rad > 0.0, "convergence_tolerance_deg", "must be > 0");
     m.RejectUnknownKeys();
   }
+  ReadFlightModeSections(r, c);
   r.RejectUnknownKeys();
   return c;
 }

@@ -13,6 +13,7 @@
 #include "dynamics/orbit.hpp"
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/time.hpp"
+#include "sim/flight_mode_config.hpp"
 
 namespace magsim {
 
@@ -96,6 +97,7 @@ struct ScenarioConfig {
   bool allow_outside_validity{false};  ///< field.allow_outside_validity
   std::vector<LoopConfig> loops;
   MetricsConfig metrics;
+  FlightModesConfig flight;            ///< sections `modes`, `bdot`, `unloading` (flight_mode_config.hpp)
 
   /// Integration steps in the run and per control sample (exact integers, checked on load).
   long long StepCount() const;
