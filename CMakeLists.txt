@@ -46,6 +46,13 @@ add_subdirectory(dynamics)
 add_subdirectory(control)
 add_subdirectory(sim)
 
+# `cmake --install build --prefix P`: P/bin/magsim (sim/CMakeLists.txt), the coefficient files in
+# P/share/magsim/data/ (found by the binary relative to itself, so a moved prefix still works), and
+# the example configurations and plot scripts in P/share/magsim/.
+install(DIRECTORY data/ DESTINATION share/magsim/data)
+install(DIRECTORY configs/ DESTINATION share/magsim/configs)
+install(PROGRAMS scripts/plot_run.py scripts/plot_study.py scripts/plot_mc.py DESTINATION share/magsim/scripts)
+
 if(MAGSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,5 +1,5 @@
 #pragma once
-/// Readers for the official coefficient file formats (see ../shared/data/README.md).
+/// Readers for the official coefficient file formats (see data/README.md).
 /// Every malformed input is an InputError naming `path:line` and the rule broken; a reader never
 /// skips a row it cannot read.
 #include <istream>

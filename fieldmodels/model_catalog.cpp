@@ -38,12 +38,21 @@ std::string FindIgnoringCase(const fs::path& dir, const std::string& file_name) 
 
 }  // namespace
 
+std::string InstalledDataDir() {
+  // Found from the running executable, not from a configured prefix, so that a relocated
+  // installation (the whole prefix moved or copied elsewhere) still finds its data.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return "";
+  return (exe.parent_path().parent_path() / "share" / "magsim" / "data").lexically_normal().string();
+}
+
 std::vector<std::string> DataSearchPath(const std::string& explicit_dir) {
   std::vector<std::string> dirs;
   if (!explicit_dir.empty()) dirs.push_back(explicit_dir);
   if (const char* env = std::getenv("MAGSIM_DATA_DIR"); env != nullptr && *env != '\0') dirs.emplace_back(env);
+  if (std::string installed = InstalledDataDir(); !installed.empty()) dirs.push_back(std::move(installed));
   dirs.push_back(std::string(MAGSIM_SOURCE_DIR) + "/data");
-  dirs.push_back((fs::path(MAGSIM_SOURCE_DIR).parent_path() / "shared" / "data").lexically_normal().string());
   return dirs;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 /// Finds coefficient files by model name (`IGRF14`, `WMM2025`, …) or path.
 ///
-/// Search order for a name: `--data-dir` (the explicit argument), then $MAGSIM_DATA_DIR, then
-/// `<repo>/data` (git-ignored, for users who download the files), then `<repo>/../shared/data`.
+/// Search order for a name: `--data-dir` (the explicit argument), then $MAGSIM_DATA_DIR, then the
+/// installed data directory `<dir of the executable>/../share/magsim/data` (where `cmake --install`
+/// puts them), then `<repo>/data` (the files the repository ships, data/README.md).
 /// In each directory the file is looked for as `igrf/NAME.SHC`, `wmm/NAME.COF`, `NAME.SHC`, `NAME.COF`
 /// (names compare case-insensitively).
 #include <memory>
@@ -12,6 +13,10 @@
 #include "coefficients.hpp"
 
 namespace magsim {
+
+/// `<dir of the running executable>/../share/magsim/data`, normalised ("" if the executable's
+/// path cannot be read). It need not exist.
+std::string InstalledDataDir();
 
 /// The directories searched, in order; `explicit_dir` may be empty.
 std::vector<std::string> DataSearchPath(const std::string& explicit_dir);

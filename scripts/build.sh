@@ -5,5 +5,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MAGSIM_BUILD_DIR:-$root/build}
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" -DMAGSIM_WITH_MPI=ON "$@"
+# ccache, where installed, only caches compiler output (same binaries); it is not a dependency.
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" -DMAGSIM_WITH_MPI=ON "${launcher[@]}" "$@"
 cmake --build "$build" -j"$(nproc)"

@@ -19,6 +19,9 @@ target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsi
 
 add_executable(magsim main.cpp)
 target_link_libraries(magsim PRIVATE magsim_sim)
+# The binary finds its data at <dir of the executable>/../share/magsim/data (fieldmodels/model_catalog.hpp),
+# so these two destinations must stay "bin" and "share/magsim/data" (see the top-level install rules).
+install(TARGETS magsim RUNTIME DESTINATION bin)
 
 add_subdirectory(studies)
 target_link_libraries(magsim_sim PUBLIC magsim_orbit_sampling)  # field --recommend-degree

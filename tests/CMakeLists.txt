@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # magsim_add_test(<name> <source> [LIBS ...]): one GoogleTest executable, its cases registered with CTest.
-# Tests find the shared coefficient files through MAGSIM_SOURCE_DIR (../shared/data beside the repo).
+# Tests find the shipped coefficient files (data/) and test values (tests/data/) through MAGSIM_SOURCE_DIR.
 function(magsim_add_test name source)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${source})
@@ -16,3 +16,9 @@ add_subdirectory(fieldmodels)
 add_subdirectory(dynamics)
 add_subdirectory(control)
 add_subdirectory(sim)
+
+# The shipped coefficient files and test values are the official bytes (data/SHA256SUMS).
+add_test(NAME data_checksums COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/data_checksums_test.sh ${MAGSIM_SOURCE_DIR})
+# `cmake --install` into a temporary prefix, moved, run from outside the repository.
+add_test(NAME install_relocatable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+         $<TARGET_FILE:magsim> ${CMAKE_CURRENT_BINARY_DIR}/install_test)

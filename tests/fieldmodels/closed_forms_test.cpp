@@ -12,7 +12,7 @@
 // (S_{2,0} = 3/2, S_{2,1} = √3, S_{2,2} = √3/2, S_{3,0} = 5/2, S_{3,1} = √(75/8), S_{3,2} = √15/2,
 // S_{3,3} = √(5/8)).
 //
-// Printed text vs the expansion (../shared/papers/000_69e72069f71b5472.txt; each item is
+// Printed text vs the expansion (Navabi & Barati 2017, the source paper's text; each item is
 // demonstrated by PrintedTextDiffersExactlyWhereListed below, each coefficient on its own):
 //   Eq. 16 B_θ, g21/h21 term: printed +(g21 cos φ + h21 sin φ) cos 2θ, correct −(…) cos 2θ.
 //   Eq. 16 B_φ, g22/h22 term: printed −2(g22 sin 2φ − h22 cos 2φ) sin θ, correct +2(…) sin θ.

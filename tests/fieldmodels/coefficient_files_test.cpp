@@ -1,6 +1,6 @@
 // Coefficient file readers (SHC, COF) and the time dependence of the coefficients.
 //
-// Truth sources: the official files themselves (../shared/data, formats in ../shared/data/README.md)
+// Truth sources: the official files themselves (data/, formats and provenance in data/README.md)
 // — spot values are read off the file text by eye and written here; the format rules of the README;
 // linear interpolation/extrapolation as defined there. Malformed files are made at run time by
 // mutating a copy of a real file's text in a temporary directory; each case asserts that the

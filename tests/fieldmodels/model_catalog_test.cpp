@@ -1,8 +1,9 @@
-// Model catalog: finding coefficient files by name (model_catalog.hpp, ../shared/data/README.md).
+// Model catalog: finding coefficient files by name (model_catalog.hpp, data/README.md).
 //
-// Truth source: the documented search order — explicit --data-dir, then $MAGSIM_DATA_DIR, then
-// <repo>/data, then <repo>/../shared/data; in each directory igrf/NAME.SHC, wmm/NAME.COF, NAME.SHC,
-// NAME.COF, names compared case-insensitively — and the location of the shared files.
+// Truth source: the documented search order — explicit --data-dir, then $MAGSIM_DATA_DIR, then the
+// installed data directory <dir of the executable>/../share/magsim/data, then <repo>/data; in each
+// directory igrf/NAME.SHC, wmm/NAME.COF, NAME.SHC, NAME.COF, names compared case-insensitively —
+// and the location of the files the repository ships.
 // Every test that sets MAGSIM_DATA_DIR restores it (EnvGuard), so the order of tests does not matter.
 #include <cstdlib>
 #include <filesystem>
@@ -52,13 +53,8 @@ std::string TinyShc(double g10) {
 
 bool SameFile(const std::string& a, const std::string& b) { return fs::equivalent(fs::path(a), fs::path(b)); }
 
-// The repo's own git-ignored data/ directory comes before ../shared/data; if a developer has put
-// IGRF14 there, the default-path test would legitimately find that one instead.
-bool RepoDataHas(const std::string& relative) { return fs::exists(fs::path(MAGSIM_SOURCE_DIR) / "data" / relative); }
-
-TEST(FieldModelCatalog, FindsSharedDataByDefault) {
+TEST(FieldModelCatalog, FindsShippedDataByDefault) {
   EnvGuard env(std::nullopt);
-  if (RepoDataHas("igrf/IGRF14.SHC")) GTEST_SKIP() << "<repo>/data/igrf/IGRF14.SHC exists and shadows ../shared/data";
   EXPECT_TRUE(SameFile(ResolveModelFile("IGRF14"), DataFile("igrf/IGRF14.SHC")));
   EXPECT_TRUE(SameFile(ResolveModelFile("igrf14"), DataFile("igrf/IGRF14.SHC")));  // case-insensitive
   EXPECT_TRUE(SameFile(ResolveModelFile("WMM2020"), DataFile("wmm/WMM2020.COF")));
@@ -73,9 +69,14 @@ TEST(FieldModelCatalog, SearchPathOrder) {
   ASSERT_EQ(dirs.size(), 4u);
   EXPECT_EQ(dirs[0], "/explicit/dir");
   EXPECT_EQ(dirs[1], env_dir.path().string());
-  EXPECT_EQ(dirs[2], std::string(MAGSIM_SOURCE_DIR) + "/data");
+  // This test executable lives in <build>/tests/fieldmodels/, so "its" installed data directory is
+  // <build>/tests/share/magsim/data (which does not exist; it is listed all the same).
+  const fs::path exe = fs::read_symlink("/proc/self/exe");
+  EXPECT_EQ(dirs[2], (exe.parent_path().parent_path() / "share" / "magsim" / "data").string());
+  EXPECT_EQ(dirs[3], std::string(MAGSIM_SOURCE_DIR) + "/data");
   EXPECT_TRUE(SameFile(dirs[3], magsim_test::DataDir()));
   EXPECT_EQ(DataSearchPath("").size(), 3u);  // no explicit directory
+  for (const auto& dir : dirs) EXPECT_EQ(dir.find("shared"), std::string::npos) << dir;  // nothing outside the project
 }
 
 TEST(FieldModelCatalog, UnknownNameListsEveryPlaceLookedAt) {
@@ -122,9 +123,7 @@ TEST(FieldModelCatalog, EnvironmentVariableComesBeforeTheDefaults) {
   }
   {
     EnvGuard env{std::string()};  // empty value = not set
-    if (!RepoDataHas("igrf/IGRF14.SHC")) {
-      EXPECT_TRUE(SameFile(ResolveModelFile("IGRF14"), DataFile("igrf/IGRF14.SHC")));
-    }
+    EXPECT_TRUE(SameFile(ResolveModelFile("IGRF14"), DataFile("igrf/IGRF14.SHC")));
   }
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Helpers shared by the field-core and CLI tests: where the shared coefficient files are, unique
+/// Helpers shared by the field-core and CLI tests: where the shipped coefficient files are, unique
 /// temporary directories, whole-file text with its line ends kept, line-level mutation of a real
 /// file's text (malformed-file tests), and running the `magsim` binary.
 ///
@@ -29,8 +29,10 @@ namespace magsim_test {
 
 namespace fs = std::filesystem;
 
-/// The shared, read-only coefficient files (never copied into the repository).
-inline std::string DataDir() { return (fs::path(MAGSIM_SOURCE_DIR) / ".." / "shared" / "data").lexically_normal().string(); }
+/// The coefficient files the repository ships (data/README.md; checked by the data_checksums test).
+inline std::string DataDir() { return (fs::path(MAGSIM_SOURCE_DIR) / "data").string(); }
+/// The official test values the repository ships (tests/data/README.md).
+inline std::string TestDataFile(const std::string& name) { return (fs::path(MAGSIM_SOURCE_DIR) / "tests" / "data" / name).string(); }
 inline std::string DataFile(const std::string& relative) { return (fs::path(DataDir()) / relative).string(); }
 inline std::string MagsimBinary() { return (fs::path(MAGSIM_BINARY_DIR) / "sim" / "magsim").string(); }
 

@@ -2,7 +2,7 @@
 //
 // Truth source: the official WMM2015 and WMM2020 test values published by NOAA NCEI / BGS with the
 // models (WMM technical reports, "test values" tables), stored in
-// ../shared/data/testvalues/wmm_official.csv: geodetic WGS-84 inputs (height above the ellipsoid),
+// tests/data/wmm_official.csv (provenance in tests/data/README.md): geodetic WGS-84 inputs (height above the ellipsoid),
 // X north, Y east, Z down, H, F in nT printed to 0.1 nT, I and D in degrees printed to 0.01°.
 // The WMM2015 values belong to the original WMM2015 release (wmm/WMM2015.COF), not to WMM2015v2.
 #include <algorithm>
@@ -41,7 +41,7 @@ struct OfficialRow {
 };
 
 std::vector<OfficialRow> ReadOfficialRows() {
-  const auto lines = magsim_test::SplitLinesKeepEnds(magsim_test::ReadText(DataFile("testvalues/wmm_official.csv")));
+  const auto lines = magsim_test::SplitLinesKeepEnds(magsim_test::ReadText(magsim_test::TestDataFile("wmm_official.csv")));
   std::vector<OfficialRow> rows;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::string line = lines[i];
