@@ -26,7 +26,8 @@ namespace magsim {
 class AsyncLoopLogs {
  public:
   /// One CSV per path, numbers with `digits` significant digits (LoopCsvWriter).
-  AsyncLoopLogs(const std::vector<std::string>& paths, int digits);
+  /// mode_names: see LoopCsvWriter (empty: no `mode` column).
+  AsyncLoopLogs(const std::vector<std::string>& paths, int digits, const std::vector<std::string>& mode_names = {});
   ~AsyncLoopLogs();  // without Finish(): stops the writer and discards the temporary files
   AsyncLoopLogs(const AsyncLoopLogs&) = delete;
   AsyncLoopLogs& operator=(const AsyncLoopLogs&) = delete;

@@ -50,7 +50,9 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   std::optional<AsyncLoopLogs> logs;
   SampleSink sink;
   if (!log_paths.empty()) {
-    logs.emplace(log_paths, config.log_digits);
+    std::vector<std::string> mode_names;
+    for (const ModeSpec& m : config.flight.modes) mode_names.push_back(m.name);
+    logs.emplace(log_paths, config.log_digits, mode_names);
     sink = [&logs](std::size_t i, const LoopSample& s) { logs->Write(i, s); };
   }
   // Silent for the first second: the paper maneuver takes ~25 ms, a 10⁷ s run tens of seconds.
@@ -105,6 +107,22 @@ void PrintEffortTable(const ScenarioConfig& c, const RunSummary& s, std::ostream
                   L.final_attitude_rad[0] * kRadToDeg, L.final_attitude_rad[2] * kRadToDeg,
                   L.status != "ok" ? L.status.c_str() : L.converged ? "yes" : "NO", sat);
     out << line;
+  }
+  if (std::isfinite(s.bdot_gain_resolved)) {
+    std::snprintf(line, sizeof line, "\nB-dot %s gain k = %.6g %s%s\n", c.flight.bdot.variant_name.c_str(),
+                  s.bdot_gain_resolved, c.flight.bdot.variant == BdotVariant::kClassic ? "A·m²·s/T" : "N·m·s",
+                  c.flight.bdot.gain_avanzini_giulietti ? " (Avanzini–Giulietti k* = 2 n (1 + sin ξ_m) J_min)" : "");
+    out << line;
+  }
+  if (!c.flight.modes.empty()) {
+    for (const LoopMetrics& L : s.loops) {
+      std::string text = L.name + ":";
+      for (const ModeInterval& m : L.modes) {
+        text += " " + c.flight.modes[m.mode].name + " " + FormatDouble(m.start_s) + "–" +
+                (std::isfinite(m.end_s) ? FormatDouble(m.end_s) : std::string("end")) + " s";
+      }
+      out << (&L == &s.loops.front() ? "\nmodes " : "      ") << text << '\n';
+    }
   }
   const Penalties p = ComputePenalties(s);
   if (p.available) {

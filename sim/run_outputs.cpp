@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 
 #include "fieldmodels/constants.hpp"
 #include "sim/json_writer.hpp"
@@ -73,13 +74,17 @@ std::array<double, kLoopCsvColumns> LoopCsvValues(const LoopSample& s) {
           s.B_true_B_T.z() * kNanoteslaPerTesla};
 }
 
-LoopCsvWriter::LoopCsvWriter(const std::string& path, int digits) : file_(path), digits_(digits) {}
+LoopCsvWriter::LoopCsvWriter(const std::string& path, int digits, std::vector<std::string> mode_names)
+    : file_(path), digits_(digits), mode_names_(std::move(mode_names)) {
+  for (const std::string& name : mode_names_) max_mode_bytes_ = std::max(max_mode_bytes_, name.size() + 1);
+}
 
 void LoopCsvWriter::StartBuffer() {
   // Allocated on first use, that is on the writer thread of AsyncLoopLogs, which then also takes
   // the page faults of first touching it.
   buffer_.resize(kBufferBytes);
-  const std::string header = LoopCsvHeader();
+  std::string header = LoopCsvHeader();
+  if (!mode_names_.empty()) header.insert(header.size() - 1, ",mode");
   std::memcpy(buffer_.data(), header.data(), header.size());
   used_ = header.size();
 }
@@ -89,8 +94,15 @@ void LoopCsvWriter::Write(const LoopSample& s) {
   // Formatted straight into the byte buffer (no std::string appends): the text of the logs is the
   // writer thread's whole job, and appends cost as much as the formatting.
   if (buffer_.empty()) StartBuffer();
-  if (used_ + kMaxRowBytes > buffer_.size()) Flush();
+  if (used_ + kMaxRowBytes + max_mode_bytes_ > buffer_.size()) Flush();
   char* end = FormatGeneralRow(buffer_.data() + used_, values, digits_);
+  if (!mode_names_.empty()) {  // the mode's name as the last column: replace the row's '\n'
+    const std::string& name = mode_names_[s.mode];
+    end[-1] = ',';
+    std::memcpy(end, name.data(), name.size());
+    end += name.size();
+    *end++ = '\n';
+  }
   used_ = static_cast<std::size_t>(end - buffer_.data());
 }
 
@@ -139,8 +151,49 @@ void WriteRunHeaderJson(JsonWriter& j, const ScenarioConfig& c, long long steps)
 }
 
 // The resolved configuration, as the "scenario" member of the open object.
+// Sections `modes`, `bdot`, `unloading` as resolved (absent keys are not echoed, so a run without
+// them writes exactly what it wrote before they existed).
+void WriteFlightModesJson(JsonWriter& j, const FlightModesConfig& f, double bdot_gain_resolved) {
+  if (!f.modes.empty()) {
+    j.BeginArray("modes");
+    for (const ModeSpec& m : f.modes) {
+      j.BeginObject();
+      j.String("name", m.name);
+      j.String("law", m.law == ModeLaw::kBdot ? "bdot" : "pd");
+      if (m.has_rate_exit) {
+        j.BeginObject("exit");
+        j.Number("rate_below_deg_s", ConfiguredDegrees(m.rate_below_rad_s));
+        j.Number("for_s", m.for_s);
+        j.String("frame", m.frame == RateFrame::kOrbital ? "orbital" : "inertial");
+        j.EndObject();
+      }
+      if (std::isfinite(m.max_duration_s)) j.Number("max_duration_s", m.max_duration_s);
+      j.EndObject();
+    }
+    j.EndArray();
+  }
+  if (f.HasBdot()) {
+    j.BeginObject("bdot");
+    j.String("variant", f.bdot.variant_name);
+    if (f.bdot.gain_avanzini_giulietti) {
+      j.String("gain", "avanzini_giulietti");
+    } else if (f.bdot.variant != BdotVariant::kBangBang) {
+      j.Number("gain", f.bdot.gain);
+    }
+    j.Number("gain_resolved", bdot_gain_resolved);
+    j.String("gain_unit", f.bdot.variant == BdotVariant::kClassic ? "A m^2 s/T" : f.bdot.variant == BdotVariant::kNormalized ? "N m s" : "");
+    j.EndObject();
+  }
+  if (f.unloading) {
+    j.BeginObject("unloading");
+    j.Number("gain_per_s", f.unloading->gain_per_s);
+    j.Number("target_momentum_Nms", f.unloading->target_momentum_Nms);
+    j.EndObject();
+  }
+}
+
 void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string& truth_label,
-                       const std::string& truth_model_file) {
+                       const std::string& truth_model_file, double bdot_gain_resolved) {
   j.BeginObject("scenario");
   j.String("epoch_utc", FormatUtcIso8601(c.epoch));
   j.Number("epoch_decimal_year", DecimalYear(c.epoch));
@@ -205,6 +258,7 @@ void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string
   j.Number("settling_band_deg", ConfiguredDegrees(c.metrics.settling_band_rad));
   j.Number("convergence_tolerance_deg", ConfiguredDegrees(c.metrics.convergence_tolerance_rad));
   j.EndObject();
+  WriteFlightModesJson(j, c.flight, bdot_gain_resolved);
   j.EndObject();
 }
 
@@ -237,6 +291,18 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
     j.Integer("rod_saturated_steps", L.rod_saturated_steps);
     j.Integer("wheel_saturated_steps", L.wheel_saturated_steps);
     j.Integer("near_singular_steps", L.near_singular_steps);
+    if (!c.flight.modes.empty()) {
+      j.BeginArray("modes");
+      for (const ModeInterval& m : L.modes) {
+        j.BeginObject();
+        j.String("mode", c.flight.modes[m.mode].name);
+        j.Number("start_s", m.start_s);
+        j.Number("end_s", m.end_s);  // null: still active at the end of the run
+        j.EndObject();
+      }
+      j.EndArray();
+      j.Number("detumble_time_s", L.detumble_time_s);  // null: the first bdot mode never ended (or none)
+    }
     j.EndObject();
   }
   j.EndArray();
@@ -250,7 +316,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   j.Number("dipole_effort", p.dipole_effort);
   j.Number("dipole_energy", p.dipole_energy);
   j.EndObject();
-  WriteScenarioJson(j, c, s.truth_label, s.truth_model_file);
+  WriteScenarioJson(j, c, s.truth_label, s.truth_model_file, s.bdot_gain_resolved);
   j.EndObject();
   j.End();
 }
@@ -284,7 +350,7 @@ void WriteCheckJson(const ScenarioConfig& c, const ScenarioCheck& check, std::os
     j.EndObject();
   }
   j.EndArray();
-  WriteScenarioJson(j, c, check.truth_label, check.truth_model_file);
+  WriteScenarioJson(j, c, check.truth_label, check.truth_model_file, check.bdot_gain_resolved);
   j.EndObject();
   j.End();
 }

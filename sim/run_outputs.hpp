@@ -28,7 +28,9 @@ std::array<double, kLoopCsvColumns> LoopCsvValues(const LoopSample& s);
 /// buffer that is written in large blocks.
 class LoopCsvWriter {
  public:
-  LoopCsvWriter(const std::string& path, int digits);
+  /// mode_names: the configured flight modes; non-empty adds a last column `mode` with the active
+  /// mode's name (LoopSample::mode indexes it). Empty: the columns of LoopCsvHeader() only.
+  LoopCsvWriter(const std::string& path, int digits, std::vector<std::string> mode_names = {});
   void Write(const LoopSample& s);
   void Commit();
 
@@ -39,6 +41,8 @@ class LoopCsvWriter {
   void Flush();
   AtomicOutputFile file_;
   int digits_;
+  std::vector<std::string> mode_names_;
+  std::size_t max_mode_bytes_{0};  ///< longest name + its comma
   std::vector<char> buffer_;
   std::size_t used_{0};
 };

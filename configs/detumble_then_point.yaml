@@ -1,0 +1,81 @@
+# Detumble, then point (issue 11): the paper spacecraft (Navabi & Barati 2017, Section 4.5) leaves its
+# launcher tumbling at a few °/s; B-dot with the Avanzini–Giulietti gain brings it to rest, then the
+# paper's roll 5° / yaw −3° PD maneuver runs with wheel-momentum unloading. Every loop flies the
+# sequence on its own. Values the paper does not give are marked "(chosen)".
+
+epoch: 2016-01-01T00:00:00Z
+# (chosen) 24 h: detumbling takes about one to three orbits with 30 A·m² rods, the PD maneuver
+# (time constant ≈ 2000 s) and the unloading (≈ 1/k_u) need hours more.
+duration_s: 86400
+step_s: 0.5
+
+orbit:
+  altitude_km: 500               # paper: 500 km sun-synchronous
+  sun_synchronous: true
+  raan_deg: 0                    # (chosen) as configs/paper_maneuver.yaml
+  arg_latitude_deg: 0
+  j2_raan_drift: true
+
+spacecraft:
+  inertia_kgm2: [30, 40, 20]     # paper: principal moments [kg·m²]
+  initial_attitude_deg: [20, -10, 30]   # (chosen) anywhere: B-dot does not need the attitude
+  initial_rate_deg_s: [2, -3, 1.5]      # (chosen) a few °/s after separation (w_BO_B)
+  initial_wheel_momentum_Nms: 0         # the wheel is still at separation
+
+controller:
+  roll:  {P: 0.001,  D_s: 2000, N_rad_s: 1}   # paper's gains, as configs/paper_maneuver.yaml
+  pitch: {P: 0.0015, D_s: 1100, N_rad_s: 1}
+  yaw:   {P: 0.0015, D_s: 1100, N_rad_s: 1}
+  control_period_s: 0.5
+  # (chosen) on the measurement: entering the pointing mode after detumbling gives no derivative kick.
+  derivative_on: measurement
+
+commands:
+  - {time_s: 0, roll_deg: 5, pitch_deg: 0, yaw_deg: -3}   # paper: φ = 5°, ψ = −3° (used once pointing)
+
+modes:
+  # B-dot until |w_BI_B| has stayed below 0.3 °/s for 10 min. A detumbled body follows the field's
+  # rotation at |w_BI| ≈ 2n = 0.13 °/s (docs/CONVENTIONS.md), so the threshold sits above that.
+  # At most 12 h of B-dot, then pointing is tried anyway.
+  - {name: detumble, law: bdot, exit: {rate_below_deg_s: 0.3, for_s: 600, frame: inertial}, max_duration_s: 43200}
+  - {name: point, law: pd}
+
+bdot:
+  variant: normalized            # Avanzini & Giulietti, J. Guid. Control Dyn. 35(4), 2012
+  gain: avanzini_giulietti       # k* = 2 n (1 + sin ξ_m) J_min, resolved and printed at the start
+
+unloading:
+  gain_per_s: 1.0e-3             # (chosen) error time constant ≈ 1/k_u ≈ 17 min, slow against the PD loop
+  target_momentum_Nms: 0         # (chosen) no momentum bias
+
+actuators:
+  rods:
+    # (chosen) 30 A·m² per rod: the class of torque rods flown on 50–150 kg satellites (for
+    # example ZARM's MT30 series); a spacecraft of 30–40 kg·m² needs tens of A·m² to detumble in hours.
+    max_dipole_Am2: 30
+  # (chosen) a small momentum wheel: 20 mN·m, 4 N·m·s.
+  wheel: {max_torque_Nm: 0.02, max_momentum_Nms: 4}
+
+allocation:
+  method: eq24
+  singular_fraction: 1.0e-3
+
+disturbances:
+  gravity_gradient: true         # (chosen) on: the unloading has momentum to remove
+  residual_dipole_Am2: [0.1, 0.1, 0.1]   # (chosen) a typical small residual dipole
+
+field:
+  truth: {model: IGRF12, kind: reference}
+
+loops:
+  - {name: ideal, actuation: ideal}
+  - {name: dipole, actuation: allocation, model: {model: IGRF12, kind: dipole}}
+  - {name: igrf, actuation: allocation, model: {model: IGRF12, kind: reference}}
+
+output:
+  log_interval_s: 10
+  log_digits: 9
+
+metrics:
+  settling_band_deg: 0.1
+  convergence_tolerance_deg: 1.0
