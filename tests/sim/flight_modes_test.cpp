@@ -1,0 +1,135 @@
+// Flight modes in the closed loop (issue 11). Truth sources:
+//  - the resolved gain k* against a hand computation: IGRF-12 at 2016.0 by linear interpolation of
+//    the file's 2015 and 2020 columns, (g10, g11, h11) = (−29431.7, −1482.9, 4770.5) nT; an equatorial
+//    orbit's normal is z_I, which the GMST rotation does not move, so cos ξ_m = |g10|/|g1| →
+//    ξ_m = 9.633429°, k* = 2 · 1.1067834463e-3 · (1 + sin ξ_m) · 20 = 0.0516798806 N·m·s;
+//  - the exit sample replayed independently from the logged per-step rates (|w_BI_B| at every
+//    control sample, the rule of control/mode_sequencer.hpp counted here by a plain loop);
+//  - an invariant: one pd mode (or no unloading) is today's loop, sample for sample;
+//  - every bad key of the new sections gives file:line:col, the dotted key and the rule.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "fieldmodels/constants.hpp"
+#include "fieldmodels/input_error.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/scenario_config.hpp"
+#include "tests/fieldmodels/test_support.hpp"
+
+namespace magsim {
+namespace {
+
+const std::string kPaper = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
+const std::string kDetumble = std::string(MAGSIM_SOURCE_DIR) + "/configs/detumble_then_point.yaml";
+
+std::string ErrorOf(const std::string& path, const std::vector<std::string>& sets) {
+  try {
+    LoadScenarioConfig(path, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FlightModes, BadKeysNameTheirRule) {
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: bdot}, {name: b, law: pd}]"})
+                .find("modes[0].exit = (empty): every mode but the last needs exit"),
+            std::string::npos)
+      << ErrorOf(kDetumble, {"modes=[{name: a, law: bdot}, {name: b, law: pd}]"});
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: bdot, exit: {rate_below_deg_s: 1, for_s: 0.3}}, {name: b, law: pd}]"})
+                .find("for_s = 0.3: must be a whole multiple of the control period"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: pd, max_duration_s: 10}, {name: a, law: pd}]"})
+                .find("name = a: must be unique"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: pd, max_duration_s: 10}, {name: b, law: pd, max_duration_s: 5}]"})
+                .find("the last mode never ends"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"bdot.variant=classic"}).find("bdot.gain = avanzini_giulietti: avanzini_giulietti is the normalized"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"bdot.gain=-1"}).find("bdot.gain = -1: must be in (0, 1e12] N·m·s"), std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"bdot.variant=bang_bang", "bdot.gain=null", "actuators.rods.max_dipole_Am2=.inf"})
+                .find("bang_bang needs a finite actuators.rods.max_dipole_Am2"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kPaper, {"bdot.variant=classic"}).find("bdot = variant: classic: is used only by modes with law: bdot"),
+            std::string::npos)
+      << ErrorOf(kPaper, {"bdot.variant=classic"});
+  EXPECT_NE(ErrorOf(kDetumble, {"unloading.gain_per_s=2"}).find("unloading.gain_per_s = 2: must be in [0, 1] 1/s"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"unloading.target_momentum_Nms=5"}).find("within ±actuators.wheel.max_momentum_Nms"),
+            std::string::npos);
+  // Errors in the file itself carry its line and column.
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"}).find("modes[0].law = spin: must be one of bdot, pd"),
+            std::string::npos)
+      << ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"});
+}
+
+TEST(FlightModes, ResolvedGainMatchesHandComputation) {
+  ScenarioConfig c = LoadScenarioConfig(kDetumble, {"orbit.sun_synchronous=false", "orbit.inclination_deg=0",
+                                                    "orbit.j2_raan_drift=false", "duration_s=10"});
+  const ScenarioCheck check = CheckScenario(c);
+  EXPECT_NEAR(check.bdot_gain_resolved, 0.0516798806, 1e-9);
+}
+
+TEST(FlightModes, OnePdModeIsTodaysLoopSampleForSample) {
+  const std::vector<std::string> base = {"duration_s=600", "output.log_interval_s=0.5"};
+  std::vector<std::string> with = base;
+  with.push_back("modes=[{name: point, law: pd}]");
+  std::vector<LoopSample> a, b;
+  const RunSummary sa = RunClosedLoop(LoadScenarioConfig(kPaper, base), [&](std::size_t, const LoopSample& s) { a.push_back(s); });
+  const RunSummary sb = RunClosedLoop(LoadScenarioConfig(kPaper, with), [&](std::size_t, const LoopSample& s) { b.push_back(s); });
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].w_BI_B_rad_s, b[i].w_BI_B_rad_s) << i;
+    ASSERT_EQ(a[i].m_B_Am2, b[i].m_B_Am2) << i;
+    ASSERT_EQ(a[i].tau_wheel_Nm, b[i].tau_wheel_Nm) << i;
+  }
+  for (std::size_t l = 0; l < sa.loops.size(); ++l) {
+    EXPECT_EQ(sa.loops[l].effort_applied_Nms, sb.loops[l].effort_applied_Nms);
+    ASSERT_EQ(sb.loops[l].modes.size(), 1u);
+    EXPECT_TRUE(std::isnan(sb.loops[l].detumble_time_s));  // no bdot mode
+  }
+}
+
+TEST(FlightModes, DetumbleExitsAtTheReplayedSampleAndTheWheelHolds) {
+  // The CubeSat-class rods make detumbling take hours; this scenario uses the paper spacecraft with
+  // 30 A·m² rods, 2 h of time and a 0.5 °/s threshold held 60 s.
+  ScenarioConfig c = LoadScenarioConfig(
+      kDetumble, {"duration_s=7200", "output.log_interval_s=0.5",
+                  "modes=[{name: detumble, law: bdot, exit: {rate_below_deg_s: 0.5, for_s: 60}}, {name: point, law: pd}]"});
+  const double threshold = 0.5 * kDegToRad;
+  const long long hold_samples = 120;  // 60 s / 0.5 s
+  std::vector<std::vector<LoopSample>> logs(c.loops.size());
+  const RunSummary s = RunClosedLoop(c, [&](std::size_t loop, const LoopSample& x) { logs[loop].push_back(x); });
+  for (std::size_t l = 0; l < c.loops.size(); ++l) {
+    // Replay: the sample index where |w_BI_B| has been below the threshold for hold_samples samples.
+    long long below_since = -1, exit = -1;
+    for (long long j = 0; j < static_cast<long long>(logs[l].size()) && exit < 0; ++j) {
+      if (logs[l][j].w_BI_B_rad_s.norm() < threshold) {
+        if (below_since < 0) below_since = j;
+        if (j - below_since >= hold_samples) exit = j;
+      } else {
+        below_since = -1;
+      }
+    }
+    ASSERT_GT(exit, 0) << c.loops[l].name << " never detumbled in the replay";
+    EXPECT_EQ(s.loops[l].detumble_time_s, static_cast<double>(exit) * 0.5) << c.loops[l].name;
+    ASSERT_EQ(s.loops[l].modes.size(), 2u);
+    EXPECT_EQ(s.loops[l].modes[1].start_s, s.loops[l].detumble_time_s);
+    // The log's mode index switches at the same sample; during B-dot the wheel torque is zero.
+    for (long long j = 0; j < static_cast<long long>(logs[l].size()) - 1; ++j) {
+      EXPECT_EQ(logs[l][j].mode, j < exit ? 0u : 1u) << j;
+      if (j < exit) {
+        EXPECT_EQ(logs[l][j].tau_wheel_Nm, 0.0);
+        EXPECT_EQ(logs[l][j].T_commanded_B_Nm, Eigen::Vector3d::Zero());
+      }
+      if (j >= exit) break;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace magsim
