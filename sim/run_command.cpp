@@ -157,7 +157,12 @@ void AddRunSubcommand(CLI::App& app) {
       "Writes <loop>.csv logs (a row every output.log_interval_s, numbers with output.log_digits\n"
       "significant digits: 9 by default, 17 = lossless), summary.json and summary.csv. Each file\n"
       "appears only when complete. The penalty is 100 (E_dipole - E_igrf) / E_igrf.\n"
-      "Ctrl-C stops a run cleanly: nothing is written and the exit status is 130.");
+      "Ctrl-C stops a run cleanly: nothing is written and the exit status is 130.\n"
+      "Flight modes (configs/detumble_then_point.yaml): `modes:` lists {name, law: bdot|pd, exit:\n"
+      "{rate_below_deg_s, for_s, frame: inertial|orbital}, max_duration_s}, flown in order by every loop;\n"
+      "`bdot:` {variant: classic|normalized|bang_bang, gain: number|avanzini_giulietti}; `unloading:`\n"
+      "{gain_per_s, target_momentum_Nms} adds the cross-product dumping dipole in pd modes. With modes the\n"
+      "logs gain a `mode` column and summary.json per-loop `modes` and `detumble_time_s`.");
   cmd->callback([o] {
     InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/interrupt.hpp)
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
