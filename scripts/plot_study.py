@@ -246,8 +246,40 @@ def degree_cost(d, s):
     save(fig, d, "degree_cost.png")
 
 
+def detumble_gain(d, s):
+    groups = s["results"]["groups"]
+    incs = sorted({g["inclination_deg"] for g in groups})
+    limits = []
+    for g in groups:
+        if g["rod_limit_Am2"] not in limits:
+            limits.append(g["rod_limit_Am2"])
+    fig, axes = plt.subplots(2, len(limits), figsize=(6 * len(limits), 8), sharex=True, squeeze=False)
+    for col, limit in enumerate(limits):
+        lim_text = "unlimited rods" if limit is None else f"rods ±{limit:g} A·m²"
+        for variant, ls in [("classic", "--"), ("normalized", "-")]:
+            for inc in incs:
+                rows = [g for g in groups if g["variant"] == variant and g["rod_limit_Am2"] == limit
+                        and g["inclination_deg"] == inc]
+                ratio = [g["gain_ratio"] for g in rows]
+                med = [g["median_detumble_time_s"] / 3600 if g["median_detumble_time_s"] is not None else float("nan")
+                       for g in rows]
+                axes[0][col].semilogx(ratio, med, ls, marker="o", label=f"{variant}, i = {inc:g}°")
+                axes[1][col].semilogx(ratio, [100 * g["never_detumbled_fraction"] for g in rows], ls, marker="o",
+                                      label=f"{variant}, i = {inc:g}°")
+        for g in groups:
+            if g["variant"] == "bang_bang" and g["rod_limit_Am2"] == limit and g["median_detumble_time_s"] is not None:
+                axes[0][col].axhline(g["median_detumble_time_s"] / 3600, color="grey", lw=0.8)
+        axes[0][col].axvline(1.0, color="k", lw=0.8)
+        axes[0][col].set_title(f"median detumble time, {lim_text} (grey: bang-bang)")
+        axes[0][col].set_ylabel("median detumble time [h] (cases that detumbled)")
+        axes[1][col].set_ylabel("never detumbled [%]")
+        axes[1][col].set_xlabel("k / k*  (k* = 2 n (1 + sin ξ_m) J_min)")
+        axes[0][col].legend(fontsize=7)
+    save(fig, d, "detumble_gain.png")
+
+
 PLOTS = {f.__name__: f for f in [table2_verification, models_along_orbit, inclination_sweep, altitude_sweep, altitude_inclination,
-                                 linear_vs_nonlinear, maneuver, truncation, degree_cost]}
+                                 linear_vs_nonlinear, maneuver, truncation, degree_cost, detumble_gain]}
 
 
 def main(argv):

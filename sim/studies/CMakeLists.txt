@@ -21,5 +21,6 @@ add_library(magsim_studies
   maneuver.cpp
   truncation.cpp
   degree_cost.cpp
+  detumble_gain.cpp
 )
 target_link_libraries(magsim_studies PUBLIC magsim_orbit_sampling magsim_sim)

@@ -27,6 +27,7 @@ void RunLinearVsNonlinear(StudyRun& run);    // paper Figs. 13-14, Table 4
 void RunManeuver(StudyRun& run);             // paper Figs. 15-16
 void RunTruncation(StudyRun& run);           // Filipski & Varatharajoo, Figs. 3-8
 void RunDegreeCost(StudyRun& run);           // accuracy vs evaluation time, degrees 1-13
+void RunDetumbleGain(StudyRun& run);         // B-dot detumble time vs gain (issue 11)
 
 struct StudyEntry {
   std::string_view name;      ///< the `study:` value and the configs/studies/<name>.yaml stem

@@ -13,6 +13,7 @@ std::span<const StudyEntry> StudyRegistry() {
       {"maneuver", "Navabi & Barati 2017, Figs. 15-16", RunManeuver},
       {"truncation", "Filipski & Varatharajoo, Figs. 3-8", RunTruncation},
       {"degree_cost", "accuracy vs on-board cost, degrees 1-13", RunDegreeCost},
+      {"detumble_gain", "B-dot detumble time vs k/k* (Avanzini & Giulietti 2012)", RunDetumbleGain},
   };
   return kStudies;
 }
