@@ -100,6 +100,35 @@ void WritePenalties(JsonWriter& j, const Table& t, const std::vector<std::size_t
   for (const auto& p : kPenalties) WriteDistribution(j, p, Describe(Values(t, rows, p)));
 }
 
+// Flight-mode campaigns (runs.csv has <loop>_detumble_time_s columns): per loop, the distribution of
+// the detumble time over the simulated runs that detumbled, and the fraction that never did.
+void WriteDetumbleTimes(JsonWriter& j, const Table& t, const std::string& header) {
+  const std::string suffix = "_detumble_time_s";
+  std::vector<std::string> loops;
+  for (const std::string& column : SplitCsvLine(header)) {
+    if (column.size() > suffix.size() && column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      loops.push_back(column.substr(0, column.size() - suffix.size()));
+    }
+  }
+  if (loops.empty()) return;
+  std::vector<std::size_t> simulated;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (t.Get(r, "status") != "error") simulated.push_back(r);
+  }
+  j.BeginObject("detumble_time_s");
+  j.String("criterion", "end of the loop's first bdot mode, over runs that were simulated (status not error)");
+  for (const std::string& loop : loops) {
+    const std::vector<double> times = Values(t, simulated, loop + suffix);
+    j.BeginObject(loop);
+    j.Integer("simulated_runs", static_cast<long long>(simulated.size()));
+    j.Number("never_detumbled_fraction",
+             simulated.empty() ? NAN : static_cast<double>(simulated.size() - times.size()) / static_cast<double>(simulated.size()));
+    WriteDistribution(j, "detumbled", Describe(times));
+    j.EndObject();
+  }
+  j.EndObject();
+}
+
 }  // namespace
 
 CampaignInfo InfoOf(const CampaignSpec& spec) {
@@ -154,6 +183,7 @@ void WriteCampaignOutputs(const CampaignInfo& info, const std::string& header,
       .Integer("error_runs", static_cast<long long>(t.size()) - simulated)
       .Integer("igrf_not_converged", igrf_failed)
       .EndObject();
+  WriteDetumbleTimes(j, t, header);
   if (has_penalties) {
     j.BeginObject("penalties").String("criterion", kPenaltyCriterion);
     j.String("definition", "100 (E_dipole - E_igrf) / E_igrf per effort metric (applied torque impulse per axis, "

@@ -357,6 +357,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
                      " (with the first value of every dispersion): " + what);
   }
   for (const auto& loop : base_config.loops) spec.loop_names.push_back(loop.name);
+  spec.has_modes = !base_config.flight.modes.empty();
   for (std::size_t i = 0; i < spec.dispersions.size(); ++i) {
     for (const auto& probe : probes[i]) {
       const std::vector<std::string> sets = sets_with(i, probe);

@@ -41,6 +41,7 @@ struct CampaignSpec {
   std::vector<std::string> fixed_overrides;  ///< `set:` of the file, then the CLI --set flags
   std::vector<Dispersion> dispersions;
   std::vector<std::string> loop_names;   ///< loops of the base scenario, in order (CSV columns)
+  bool has_modes{false};                 ///< the base scenario has `modes:` (adds <loop>_detumble_time_s columns)
   std::string fingerprint;               ///< hex hash of everything that determines the rows
 
   /// Cells of the full-factorial grid (product of the grid sizes; 1 without grids).

@@ -47,6 +47,9 @@ std::string RunsCsvHeader(const CampaignSpec& spec) {
     for (const char* c : kLoopColumns) h.push_back(loop + "_" + c);
   }
   for (const char* c : kPenaltyColumns) h.push_back(c);
+  if (spec.has_modes) {  // flight modes: end of each loop's first bdot mode, empty if it never ended
+    for (const auto& loop : spec.loop_names) h.push_back(loop + "_detumble_time_s");
+  }
   h.push_back("status");
   h.push_back("message");
   return Join(h);
@@ -57,7 +60,9 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
   std::vector<std::string> f = {std::to_string(run_index), std::to_string(draw.seed)};
   f.insert(f.end(), draw.values.begin(), draw.values.end());
   const std::size_t metrics_begin = f.size();
-  f.resize(metrics_begin + 1 + spec.loop_names.size() * std::size(kLoopColumns) + std::size(kPenaltyColumns) + 2);
+  const std::size_t detumble_columns = spec.has_modes ? spec.loop_names.size() : 0;
+  f.resize(metrics_begin + 1 + spec.loop_names.size() * std::size(kLoopColumns) + std::size(kPenaltyColumns) +
+           detumble_columns + 2);
   std::string& status = f[f.size() - 2];
   std::string& message = f.back();
   try {
@@ -78,6 +83,9 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
         f[c++] = FormatDouble(m.dipole_energy_A2m4s);
         f[c++] = std::to_string(m.rod_saturated_steps);
         f[c++] = std::to_string(m.near_singular_steps);
+        if (detumble_columns > 0 && std::isfinite(m.detumble_time_s)) {
+          f[f.size() - 2 - detumble_columns + l] = FormatDouble(m.detumble_time_s);
+        }
         if (m.status != "ok" && status == "ok") {
           status = m.status;
           message = m.name + ": " + m.message;
@@ -86,7 +94,7 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
     }
     const Penalties p = ComputePenalties(summary);
     if (p.available) {
-      std::size_t c = f.size() - 2 - std::size(kPenaltyColumns);
+      std::size_t c = f.size() - 2 - detumble_columns - std::size(kPenaltyColumns);
       for (double v : {p.roll, p.yaw, p.roll_yaw, p.dipole_effort, p.dipole_energy}) f[c++] = FormatDouble(v);
     }
   } catch (const std::exception& e) {

@@ -116,7 +116,10 @@ void RunDetumbleGain(StudyRun& run) {
             } else {
               ++never;
             }
-            table.AddRow({variant, limit, inclination_deg, ratio, i, c.flight.bdot.gain, t,
+            // Empty cells, never nan/inf text: no limit, no gain ratio (bang-bang), never detumbled.
+            table.AddRow({variant, std::isfinite(limit) ? CsvCell(limit) : CsvCell("unlimited"),
+                          inclination_deg, bang ? CsvCell("") : CsvCell(ratio), i,
+                          bang ? CsvCell("") : CsvCell(c.flight.bdot.gain), std::isfinite(t) ? CsvCell(t) : CsvCell(""),
                           static_cast<double>(m.rod_saturated_steps) / static_cast<double>(s.steps)});
           }
           run.results.BeginObject();
