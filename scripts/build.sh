@@ -6,7 +6,11 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MAGSIM_BUILD_DIR:-$root/build}
 # ccache, where installed, only caches compiler output (same binaries); it is not a dependency.
+# Paths below the checkout are hashed relative to it, so every clone shares one cache.
 launcher=()
-command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+if command -v ccache > /dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=$root
+fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" -DMAGSIM_WITH_MPI=ON "${launcher[@]}" "$@"
 cmake --build "$build" -j"$(nproc)"

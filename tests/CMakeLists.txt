@@ -1,14 +1,19 @@
 include(GoogleTest)
 
+# The repository and build paths, compiled once (build_paths.hpp says why).
+add_library(magsim_test_paths STATIC build_paths.cpp)
+target_compile_definitions(magsim_test_paths PRIVATE MAGSIM_SOURCE_DIR_STRING="${MAGSIM_SOURCE_DIR}"
+                                                     MAGSIM_BINARY_DIR_STRING="${CMAKE_BINARY_DIR}")
+
 # magsim_add_test(<name> <source> [LIBS ...]): one GoogleTest executable, its cases registered with CTest.
-# Tests find the shipped coefficient files (data/) and test values (tests/data/) through MAGSIM_SOURCE_DIR.
+# Tests find the shipped coefficient files (data/) and test values (tests/data/) through
+# MAGSIM_SOURCE_DIR (build_paths.hpp, force-included).
 function(magsim_add_test name source)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} magsim_test_paths GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
-  target_compile_definitions(${name} PRIVATE MAGSIM_SOURCE_DIR="${MAGSIM_SOURCE_DIR}"
-                                             MAGSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_compile_options(${name} PRIVATE -include build_paths.hpp)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
