@@ -2,6 +2,8 @@
 add_library(magsim_dynamics
   attitude.cpp
   orbit.cpp
+  tle.cpp
+  sgp4.cpp
   rigid_body.cpp
   gravity_gradient.cpp
   actuators.cpp

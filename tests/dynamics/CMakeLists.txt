@@ -7,3 +7,4 @@ magsim_add_test(dynamics_rigid_body_test rigid_body_test.cpp LIBS magsim_dynamic
 magsim_add_test(dynamics_gravity_gradient_test gravity_gradient_test.cpp LIBS magsim_dynamics)
 magsim_add_test(dynamics_actuators_test actuators_test.cpp LIBS magsim_dynamics)
 magsim_add_test(dynamics_rigid_body_allocation_test rigid_body_allocation_test.cpp LIBS magsim_dynamics)
+magsim_add_test(dynamics_sgp4_verification_test sgp4_verification_test.cpp LIBS magsim_dynamics)
