@@ -4,6 +4,8 @@ add_library(magsim_dynamics
   orbit.cpp
   tle.cpp
   sgp4.cpp
+  keplerian.cpp
+  orbit_propagator.cpp
   rigid_body.cpp
   gravity_gradient.cpp
   actuators.cpp

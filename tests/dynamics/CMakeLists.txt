@@ -8,3 +8,5 @@ magsim_add_test(dynamics_gravity_gradient_test gravity_gradient_test.cpp LIBS ma
 magsim_add_test(dynamics_actuators_test actuators_test.cpp LIBS magsim_dynamics)
 magsim_add_test(dynamics_rigid_body_allocation_test rigid_body_allocation_test.cpp LIBS magsim_dynamics)
 magsim_add_test(dynamics_sgp4_verification_test sgp4_verification_test.cpp LIBS magsim_dynamics)
+magsim_add_test(dynamics_keplerian_test keplerian_test.cpp LIBS magsim_dynamics)
+magsim_add_test(dynamics_tle_test tle_test.cpp LIBS magsim_dynamics)

@@ -1,0 +1,25 @@
+// libFuzzer target for the TLE catalogue parser (dynamics/tle.*): any byte string must either parse
+// or throw InputError, never crash, hang or read out of bounds; a parsed near-Earth set must give
+// SGP4 states or error codes, never throw from Propagate.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "dynamics/sgp4.hpp"
+#include "dynamics/tle.hpp"
+#include "fieldmodels/input_error.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    for (const magsim::TwoLineElements& tle : magsim::ParseTleCatalog(text, "fuzz")) {
+      try {
+        const magsim::Sgp4 sgp4(tle, "fuzz");
+        for (double t_min : {-1440.0, 0.0, 90.0, 1440.0}) (void)sgp4.Propagate(t_min);
+      } catch (const magsim::InputError&) {
+      }
+    }
+  } catch (const magsim::InputError&) {
+  }
+  return 0;
+}
