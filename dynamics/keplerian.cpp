@@ -6,6 +6,8 @@
 
 #include "elementary_rotations.hpp"
 #include "fieldmodels/constants.hpp"
+#include "fieldmodels/input_error.hpp"
+#include "orbit.hpp"
 
 namespace magsim {
 
@@ -51,6 +53,15 @@ J2SecularRates J2SecularRatesOf(double a_m, double e, double i_rad) {
   const double k = n * kEarthJ2 * (kWgs84SemiMajorAxis_m / p_m) * (kWgs84SemiMajorAxis_m / p_m);
   const double s = std::sin(i_rad);
   return {-1.5 * k * std::cos(i_rad), 0.75 * k * (4.0 - 5.0 * s * s)};
+}
+
+double SunSynchronousInclinationOfElements_rad(double a_m, double e) {
+  const double cos_i = (2.0 * kPi / kTropicalYear_s) / J2SecularRatesOf(a_m, e, 0.0).raan_rad_s;
+  if (cos_i < -1.0) {
+    throw InputError("no sun-synchronous orbit exists for a = " + std::to_string(a_m / 1000.0) +
+                     " km, e = " + std::to_string(e) + " (J2 drift too weak)");
+  }
+  return std::acos(cos_i);
 }
 
 KeplerianOrbit::KeplerianOrbit(const KeplerianElements& elements, bool with_j2) : with_j2_(with_j2) {

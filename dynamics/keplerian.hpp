@@ -44,6 +44,10 @@ struct J2SecularRates {
 };
 J2SecularRates J2SecularRatesOf(double semi_major_axis_m, double eccentricity, double inclination_rad);
 
+/// Inclination [rad] whose first-order J2 node rate (above) is 2π per tropical year, for a and e.
+/// Throws InputError when none exists (|cos i| > 1: the orbit is too high for J2 to turn it so fast).
+double SunSynchronousInclinationOfElements_rad(double semi_major_axis_m, double eccentricity);
+
 inline constexpr double kMaxOrbitStep_s = 0.5;
 
 /// The orbit, integrated forward from its epoch state. At(t) for non-decreasing t continues from the

@@ -14,9 +14,6 @@
 namespace magsim {
 namespace {
 
-// Tropical year: the period of the mean Sun's right ascension, which a sun-synchronous node follows.
-constexpr double kTropicalYear_s = 365.2421897 * 86400.0;
-
 void CheckAltitude(double altitude_m, const char* where) {
   if (!(altitude_m > 0.0) || !std::isfinite(altitude_m)) {
     throw InputError(std::string(where) + ": altitude_m = " + std::to_string(altitude_m) + ": must be > 0 and finite");

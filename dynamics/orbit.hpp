@@ -19,6 +19,9 @@ struct CircularOrbitParameters {
   bool j2_raan_drift{false};      ///< add the secular J2 RAAN rate (e.g. for sun-synchronous runs)
 };
 
+/// Tropical year: the period of the mean Sun's right ascension, which a sun-synchronous node follows [s].
+inline constexpr double kTropicalYear_s = 365.2421897 * 86400.0;
+
 /// Inclination [rad] of a circular sun-synchronous orbit: the J2 secular RAAN rate
 /// Ω̇ = −(3/2) n J2 (R_e / a)² cos i equals 2π per tropical year (365.2421897 d), with
 /// a = kWgs84SemiMajorAxis_m + altitude and R_e = kWgs84SemiMajorAxis_m.

@@ -5,6 +5,7 @@ add_library(magsim_sim
   field_command.cpp
   scenario_config.cpp
   field_source.cpp
+  orbit_source.cpp
   closed_loop.cpp
   general_format.cpp
   run_outputs.cpp
@@ -13,6 +14,7 @@ add_library(magsim_sim
   progress.cpp
   interrupt.cpp
   run_command.cpp
+  orbit_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control CLI11::CLI11 yaml-cpp)

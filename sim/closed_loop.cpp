@@ -14,6 +14,7 @@
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/frames.hpp"
 #include "sim/field_source.hpp"
+#include "sim/orbit_source.hpp"
 
 namespace magsim {
 namespace {
@@ -68,7 +69,7 @@ struct ClosedLoopSetup {
   ClosedLoopSetup(const ClosedLoopSetup&) = delete;
   ClosedLoopSetup& operator=(const ClosedLoopSetup&) = delete;
 
-  CircularOrbit orbit;
+  std::unique_ptr<OrbitPropagator> orbit;  // chosen once from orbit.type
   Eigen::Matrix3d inertia;
   RigidBodyPlant plant;
   DiscretePdController controller;
@@ -84,7 +85,7 @@ struct ClosedLoopSetup {
 };
 
 ClosedLoopSetup::ClosedLoopSetup(const ScenarioConfig& c)
-    : orbit(c.orbit),
+    : orbit(MakeOrbitPropagator(c)),
       inertia(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(c.spacecraft.inertia_kgm2.data()) *
               c.spacecraft.inertia_scale),
       plant(inertia),
@@ -139,7 +140,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   const int log_ratio = sink ? c.StepsPerLogSample() : 0;
 
   ClosedLoopSetup setup(c);
-  const CircularOrbit& orbit = setup.orbit;
+  OrbitPropagator& orbit = *setup.orbit;
   const Eigen::Matrix3d& inertia = setup.inertia;
   const RigidBodyPlant& plant = setup.plant;
   const DiscretePdController& controller = setup.controller;
@@ -156,13 +157,13 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
 
   // Initial state: attitude relative to O and rate relative to O (docs/CONVENTIONS.md).
   {
-    const CircularOrbit::State s0 = orbit.At(0.0);
+    const OrbitState s0 = orbit.At(0.0);
     const Eigen::Matrix3d R_OI0 = R_OI(s0.r_I_m, s0.v_I_m_s);
     const auto& a = c.spacecraft.initial_attitude_rad;
     const Eigen::Matrix3d R_BO0 = R_BO_Nonlinear({a[0], a[1], a[2]});
     const Eigen::Matrix3d R_IB0 = (R_BO0 * R_OI0).transpose();
     const Eigen::Vector3d w_BI_B0 =
-        ToVector(c.spacecraft.initial_rate_rad_s) + R_BO0 * w_OI_O(orbit.mean_motion_rad_s());
+        ToVector(c.spacecraft.initial_rate_rad_s) + R_BO0 * orbit.AngularVelocity_OI_O(s0);
     for (Loop& L : loops) {
       // Derivative on the measurement: the filter starts at its steady value −attitude, so t = 0 gives
       // no kick. On the error it starts at 0, as a transfer-function block does.
@@ -181,7 +182,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   for (long long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * dt;  // integer tick → time, no accumulated sum
     const bool last = k == steps;
-    const CircularOrbit::State s = orbit.At(t);
+    const OrbitState s = orbit.At(t);
     sample.r_I_m = s.r_I_m;
     sample.R_OI = R_OI(s.r_I_m, s.v_I_m_s);
     sample.R_IE = R_IE(GreenwichMeanSiderealAngle(c.epoch.PlusSeconds(t)));

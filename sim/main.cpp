@@ -10,6 +10,7 @@
 #include "sim/field_command.hpp"
 #include "sim/interrupt.hpp"
 #include "sim/montecarlo/mc_command.hpp"
+#include "sim/orbit_command.hpp"
 #include "sim/run_command.hpp"
 #include "sim/studies/study_command.hpp"
 #include "sim/version.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("magsim ") + magsim::kMagsimVersion);
   magsim::AddFieldSubcommand(app);
   magsim::AddRunSubcommand(app);
+  magsim::AddOrbitSubcommand(app);
   magsim::AddMonteCarloSubcommand(app);
   magsim::AddStudySubcommand(app);
   try {

@@ -88,10 +88,21 @@ void PrintEffortTable(const ScenarioConfig& c, const RunSummary& s, std::ostream
   std::snprintf(line, sizeof line, "magsim run %s: %s, %.0f s at %g s steps, %lld steps in %.3f s\n",
                 c.name.c_str(), FormatUtcIso8601(c.epoch).c_str(), c.duration_s, c.step_s, s.steps, s.wall_time_s);
   out << line;
-  std::snprintf(line, sizeof line, "orbit %.0f km, i = %.2f deg%s, RAAN %.1f deg, u0 %.1f deg; truth %s\n\n",
-                c.orbit.altitude_m / 1000.0, c.orbit.inclination_rad * kRadToDeg,
-                c.orbit.sun_synchronous ? " (sun-synchronous)" : "", c.orbit.raan_rad * kRadToDeg,
-                c.orbit.arg_latitude_rad * kRadToDeg, s.truth_label.c_str());
+  if (c.orbit.type == "keplerian") {
+    const KeplerianElements& k = c.orbit.elements;
+    std::snprintf(line, sizeof line, "orbit keplerian%s a = %.1f km, e = %.4f, i = %.2f deg%s, RAAN %.1f deg; truth %s\n\n",
+                  c.orbit.j2 ? "+J2" : "", k.semi_major_axis_m / 1000.0, k.eccentricity, k.inclination_rad * kRadToDeg,
+                  c.orbit.sun_synchronous ? " (sun-synchronous)" : "", k.raan_rad * kRadToDeg, s.truth_label.c_str());
+  } else if (c.orbit.type == "tle") {
+    std::snprintf(line, sizeof line, "orbit TLE %05d \"%.40s\" (SGP4), epoch %s, i = %.2f deg, e = %.5f; truth %s\n\n",
+                  c.orbit.tle.catalog_number, c.orbit.tle_name.c_str(), FormatUtcIso8601(c.orbit.tle.epoch).c_str(),
+                  c.orbit.tle.inclination_deg, c.orbit.tle.eccentricity, s.truth_label.c_str());
+  } else {
+    std::snprintf(line, sizeof line, "orbit %.0f km, i = %.2f deg%s, RAAN %.1f deg, u0 %.1f deg; truth %s\n\n",
+                  c.orbit.altitude_m / 1000.0, c.orbit.inclination_rad * kRadToDeg,
+                  c.orbit.sun_synchronous ? " (sun-synchronous)" : "", c.orbit.raan_rad * kRadToDeg,
+                  c.orbit.arg_latitude_rad * kRadToDeg, s.truth_label.c_str());
+  }
   out << line;
   std::snprintf(line, sizeof line, "%-10s %12s %12s %12s %13s %11s %9s %9s %10s\n", "loop", "roll [N·m·s]",
                 "pitch [N·m·s]", "yaw [N·m·s]", "dipole [A·m²s]", "final roll", "final yaw", "converged",

@@ -138,6 +138,42 @@ void WriteRunHeaderJson(JsonWriter& j, const ScenarioConfig& c, long long steps)
   j.Integer("steps", steps);
 }
 
+// The resolved `orbit` section: the keys of its type.
+static void WriteOrbitJson(JsonWriter& j, const OrbitConfig& o) {
+  j.BeginObject("orbit");
+  j.String("type", o.type);
+  if (o.type == "keplerian") {
+    const KeplerianElements& k = o.elements;
+    j.Number("semi_major_axis_km", k.semi_major_axis_m / 1000.0);
+    j.Number("perigee_altitude_km", (k.semi_major_axis_m * (1.0 - k.eccentricity) - kOrbitReferenceRadius_m) / 1000.0);
+    j.Number("eccentricity", k.eccentricity);
+    j.Bool("sun_synchronous", o.sun_synchronous);
+    j.Number("inclination_deg", ConfiguredDegrees(k.inclination_rad));
+    j.Number("raan_deg", ConfiguredDegrees(k.raan_rad));
+    j.Number("arg_perigee_deg", ConfiguredDegrees(k.arg_perigee_rad));
+    if (o.mean_anomaly_given) j.Number("mean_anomaly_deg", ConfiguredDegrees(o.mean_anomaly_rad));
+    j.Number("true_anomaly_deg", ConfiguredDegrees(k.true_anomaly_rad));
+    j.Bool("j2", o.j2);
+  } else if (o.type == "tle") {
+    j.String("tle_file", o.tle_file);
+    j.String("tle_name", o.tle_name);
+    j.String("tle_line1", o.tle.line1);
+    j.String("tle_line2", o.tle.line2);
+    j.String("tle_epoch_utc", FormatUtcIso8601(o.tle.epoch));
+    j.Number("inclination_deg", o.tle.inclination_deg);
+    j.Number("eccentricity", o.tle.eccentricity);
+    j.Number("mean_motion_rev_day", o.tle.mean_motion_rev_day);
+  } else {
+    j.Number("altitude_km", o.altitude_m / 1000.0);
+    j.Bool("sun_synchronous", o.sun_synchronous);
+    j.Number("inclination_deg", ConfiguredDegrees(o.inclination_rad));
+    j.Number("raan_deg", ConfiguredDegrees(o.raan_rad));
+    j.Number("arg_latitude_deg", ConfiguredDegrees(o.arg_latitude_rad));
+    j.Bool("j2_raan_drift", o.j2_raan_drift);
+  }
+  j.EndObject();
+}
+
 // The resolved configuration, as the "scenario" member of the open object.
 void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string& truth_label,
                        const std::string& truth_model_file) {
@@ -149,14 +185,7 @@ void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string
   j.Number("control_period_s", c.step_s * c.StepsPerControlSample());
   j.Number("log_interval_s", c.log_interval_s);
   j.Integer("log_digits", c.log_digits);
-  j.BeginObject("orbit");
-  j.Number("altitude_km", c.orbit.altitude_m / 1000.0);
-  j.Bool("sun_synchronous", c.orbit.sun_synchronous);
-  j.Number("inclination_deg", ConfiguredDegrees(c.orbit.inclination_rad));
-  j.Number("raan_deg", ConfiguredDegrees(c.orbit.raan_rad));
-  j.Number("arg_latitude_deg", ConfiguredDegrees(c.orbit.arg_latitude_rad));
-  j.Bool("j2_raan_drift", c.orbit.j2_raan_drift);
-  j.EndObject();
+  WriteOrbitJson(j, c.orbit);
   j.BeginObject("spacecraft");
   j.Numbers("inertia_kgm2", std::vector<double>(c.spacecraft.inertia_kgm2.begin(), c.spacecraft.inertia_kgm2.end()));
   j.Numbers("initial_attitude_deg", ConfiguredDegrees(c.spacecraft.initial_attitude_rad));

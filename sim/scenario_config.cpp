@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "dynamics/keplerian.hpp"
 #include "dynamics/orbit.hpp"
+#include "dynamics/sgp4.hpp"
+#include "dynamics/tle.hpp"
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/input_error.hpp"
@@ -50,7 +53,7 @@ PdGains ReadGains(YamlReader r) {
   return g;
 }
 
-void ReadOrbit(YamlReader r, OrbitConfig& o) {
+void ReadCircularOrbit(YamlReader& r, OrbitConfig& o) {
   const double altitude_km = r.RequiredNumber("altitude_km");
   r.Require(std::isfinite(altitude_km) && altitude_km > 100.0 && altitude_km < 40000.0, "altitude_km",
             "must be between 100 and 40000 km");
@@ -72,6 +75,138 @@ void ReadOrbit(YamlReader r, OrbitConfig& o) {
   o.raan_rad = raan * kDegToRad;
   o.arg_latitude_rad = u * kDegToRad;
   o.j2_raan_drift = r.Bool("j2_raan_drift", false);
+}
+
+// orbit.type: keplerian. Ranges: 0 ≤ e ≤ 0.9, perigee altitude 100–40000 km, angles finite.
+void ReadKeplerianOrbit(YamlReader& r, OrbitConfig& o) {
+  KeplerianElements& k = o.elements;
+  k.eccentricity = r.Number("eccentricity", 0.0);
+  r.Require(std::isfinite(k.eccentricity) && k.eccentricity >= 0.0 && k.eccentricity <= 0.9, "eccentricity",
+            "must be within [0, 0.9]");
+  const bool has_a = r.Has("semi_major_axis_km"), has_altitude = r.Has("altitude_km");
+  if (has_a == has_altitude) {
+    r.Fail(has_a ? "altitude_km" : "semi_major_axis_km",
+           "give exactly one of semi_major_axis_km and altitude_km (of perigee) for a keplerian orbit");
+  }
+  if (has_a) {
+    const double a_km = r.RequiredNumber("semi_major_axis_km");
+    k.semi_major_axis_m = a_km * 1000.0;
+    const double perigee_km = (k.semi_major_axis_m * (1.0 - k.eccentricity) - kOrbitReferenceRadius_m) / 1000.0;
+    r.Require(std::isfinite(a_km) && perigee_km > 100.0 && perigee_km < 40000.0, "semi_major_axis_km",
+              "the perigee altitude a (1 - e) - 6378.137 km must be between 100 and 40000 km");
+  } else {
+    const double perigee_km = r.RequiredNumber("altitude_km");
+    r.Require(std::isfinite(perigee_km) && perigee_km > 100.0 && perigee_km < 40000.0, "altitude_km",
+              "perigee altitude must be between 100 and 40000 km");
+    k.semi_major_axis_m = (kOrbitReferenceRadius_m + perigee_km * 1000.0) / (1.0 - k.eccentricity);
+  }
+  o.sun_synchronous = r.Bool("sun_synchronous", false);
+  if (o.sun_synchronous) {
+    if (r.Has("inclination_deg")) {
+      r.Fail("inclination_deg", "conflicts with sun_synchronous: true (set sun_synchronous: false to choose it)");
+    }
+    try {
+      k.inclination_rad = SunSynchronousInclinationOfElements_rad(k.semi_major_axis_m, k.eccentricity);
+    } catch (const InputError& e) {
+      r.Fail("sun_synchronous", e.what());
+    }
+  } else {
+    const double inc = r.RequiredNumber("inclination_deg");
+    r.Require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be within [0, 180]");
+    k.inclination_rad = inc * kDegToRad;
+  }
+  const double raan = r.Number("raan_deg", 0.0), argp = r.Number("arg_perigee_deg", 0.0);
+  r.Require(std::isfinite(raan), "raan_deg", "must be finite");
+  r.Require(std::isfinite(argp), "arg_perigee_deg", "must be finite");
+  k.raan_rad = raan * kDegToRad;
+  k.arg_perigee_rad = argp * kDegToRad;
+  if (r.Has("true_anomaly_deg") && r.Has("mean_anomaly_deg")) {
+    r.Fail("mean_anomaly_deg", "conflicts with true_anomaly_deg (give one anomaly)");
+  }
+  o.mean_anomaly_given = r.Has("mean_anomaly_deg");
+  if (o.mean_anomaly_given) {
+    const double M = r.Number("mean_anomaly_deg", 0.0);
+    r.Require(std::isfinite(M), "mean_anomaly_deg", "must be finite");
+    o.mean_anomaly_rad = M * kDegToRad;
+    k.true_anomaly_rad = TrueFromMeanAnomaly_rad(o.mean_anomaly_rad, k.eccentricity);
+  } else {
+    const double nu = r.Number("true_anomaly_deg", 0.0);
+    r.Require(std::isfinite(nu), "true_anomaly_deg", "must be finite");
+    k.true_anomaly_rad = nu * kDegToRad;
+  }
+  o.j2 = r.Bool("j2", true);
+  // The simplified dipole's reference circle (see OrbitConfig).
+  o.altitude_m = k.semi_major_axis_m - kOrbitReferenceRadius_m;
+  o.inclination_rad = k.inclination_rad;
+  o.raan_rad = k.raan_rad;
+}
+
+// orbit.type: tle. The set must be near-Earth and propagate without an SGP4 error over the whole run
+// (checked every 60 s and at the end, so that a run never stops half-way).
+void ReadTleOrbit(YamlReader& r, OrbitConfig& o, const ScenarioConfig& c) {
+  const bool inline_lines = r.Has("tle"), from_file = r.Has("tle_file");
+  if (inline_lines == from_file) {
+    r.Fail(inline_lines ? "tle_file" : "tle", "give exactly one of tle: [line1, line2] and tle_file (with tle_name)");
+  }
+  std::string key = "tle";
+  if (inline_lines) {
+    if (r.Has("tle_name")) r.Fail("tle_name", "only with tle_file");
+    const std::vector<std::string> lines = r.Strings("tle", 2);
+    try {
+      o.tle = ParseTle(lines[0], lines[1], "line 1", "line 2");
+    } catch (const InputError& e) {
+      r.Fail("tle", e.what());
+    }
+    o.tle_where = r.path().empty() ? "tle" : r.path() + ".tle";
+  } else {
+    key = "tle_file";
+    o.tle_file = r.String("tle_file", "");
+    std::filesystem::path path(o.tle_file);
+    if (path.is_relative()) path = std::filesystem::path(c.source_file).parent_path() / path;
+    o.tle_file = path.lexically_normal().string();
+    std::vector<TwoLineElements> catalog;
+    try {
+      catalog = ReadTleFile(o.tle_file);
+    } catch (const InputError& e) {
+      r.Fail("tle_file", e.what());  // "<file>:<line>: <rule>" after the key
+    }
+    o.tle_name = r.String("tle_name", "");
+    if (!r.Has("tle_name") && catalog.size() != 1) {
+      r.Fail("tle_name", "is required: " + o.tle_file + " holds " + std::to_string(catalog.size()) + " element sets");
+    }
+    try {
+      o.tle = r.Has("tle_name") ? FindTle(catalog, o.tle_name, "tle_name") : catalog.front();
+    } catch (const InputError& e) {
+      r.Fail("tle_name", e.what());
+    }
+    o.tle_name = o.tle.name;
+    o.tle_where = o.tle_file + " (" + (o.tle_name.empty() ? "its only entry" : "\"" + o.tle_name + "\"") + ")";
+  }
+  try {
+    const Sgp4 sgp4(o.tle, o.tle_where);
+    const double offset_min = (c.epoch.seconds_since_j2000 - o.tle.epoch.seconds_since_j2000) / 60.0;
+    for (double t_s = 0.0;; t_s = std::min(t_s + 60.0, c.duration_s)) {
+      const Sgp4Error e = sgp4.Propagate(offset_min + t_s / 60.0).error;
+      if (e != Sgp4Error::kNone) {
+        throw InputError(o.tle_where + ": SGP4 fails at t = " + std::to_string(t_s) + " s into the run (" +
+                         std::to_string(offset_min + t_s / 60.0) + " min after the TLE epoch): " + Sgp4ErrorText(e));
+      }
+      if (t_s >= c.duration_s) break;
+    }
+    o.altitude_m = sgp4.semi_major_axis_earth_radii() * kSgp4EarthRadius_km * 1000.0 - kOrbitReferenceRadius_m;
+  } catch (const InputError& e) {
+    r.Fail(key, e.what());
+  }
+  o.inclination_rad = o.tle.inclination_deg * kDegToRad;
+  o.raan_rad = o.tle.raan_deg * kDegToRad;
+}
+
+void ReadOrbit(YamlReader r, ScenarioConfig& c) {
+  OrbitConfig& o = c.orbit;
+  o.type = r.Choice("type", "circular", {"circular", "keplerian", "tle"});
+  if (o.type == "keplerian") ReadKeplerianOrbit(r, o);
+  else if (o.type == "tle") ReadTleOrbit(r, o, c);
+  else ReadCircularOrbit(r, o);
   r.RejectUnknownKeys();
 }
 
@@ -137,7 +272,7 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
             "must be in (0, 1e8] s");
   r.Require(c.StepCount() > 0, "duration_s", "must be a whole multiple of step_s");
 
-  ReadOrbit(r.Section("orbit"), c.orbit);
+  ReadOrbit(r.Section("orbit"), c);
   ReadSpacecraft(r.Section("spacecraft"), c.spacecraft);
 
   {

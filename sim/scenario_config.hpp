@@ -10,7 +10,9 @@
 #include "control/allocation.hpp"
 #include "control/pd_controller.hpp"
 #include "dynamics/actuators.hpp"
+#include "dynamics/keplerian.hpp"
 #include "dynamics/orbit.hpp"
+#include "dynamics/tle.hpp"
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/time.hpp"
 
@@ -18,10 +20,21 @@ namespace magsim {
 
 inline constexpr double kUnlimited = std::numeric_limits<double>::infinity();
 
-/// Section `orbit`: the parameters of CircularOrbit (t = 0 at the epoch; inclination_rad is the
-/// resolved value when sun_synchronous) and how the inclination was chosen.
+/// Section `orbit`: its type and the parameters of that type (t = 0 at the epoch; inclination_rad is
+/// the resolved value when sun_synchronous). For keplerian and tle orbits, altitude_m holds the
+/// semi-major axis minus R_e and inclination_rad / raan_rad the epoch values: the reference radius and
+/// inclination of the simplified dipole (paper Eq. 15, a circular-orbit model).
 struct OrbitConfig : CircularOrbitParameters {
   bool sun_synchronous{false};         ///< inclination from J2 instead of inclination_deg
+  std::string type{"circular"};        ///< circular | keplerian | tle
+  KeplerianElements elements;          ///< keplerian: osculating elements at the epoch
+  bool j2{true};                       ///< keplerian: point mass + J2 (false: point mass only)
+  bool mean_anomaly_given{false};      ///< keplerian: mean_anomaly_deg was given (echo)
+  double mean_anomaly_rad{0.0};        ///< keplerian: as given when mean_anomaly_given [rad]
+  TwoLineElements tle;                 ///< tle: the element set flown
+  std::string tle_where;               ///< tle: where the set came from (file:line or the key), for messages
+  std::string tle_file;                ///< tle: tle_file as resolved ("" for inline lines)
+  std::string tle_name;                ///< tle: tle_name ("" for inline lines)
 };
 
 struct SpacecraftConfig {              // section `spacecraft`

@@ -168,6 +168,17 @@ std::string YamlReader::String(const std::string& key, const std::string& fallba
   return n.Scalar();
 }
 
+std::vector<std::string> YamlReader::Strings(const std::string& key, std::size_t count) {
+  const YAML::Node n = Child(key);
+  if (!n.IsSequence() || n.size() != count) Fail(key, "must be a list of " + std::to_string(count) + " strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!n[i].IsScalar()) Fail(key, "must be a list of " + std::to_string(count) + " strings");
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
 std::string YamlReader::RequiredString(const std::string& key) {
   if (!Has(key)) Fail(key, "is required");
   return String(key, "");

@@ -43,6 +43,8 @@ class YamlReader {
   /// One of `choices`.
   std::string Choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
   std::array<double, 3> Vector3(const std::string& key, const std::array<double, 3>& fallback);
+  /// A list of exactly `count` strings (e.g. orbit.tle: the two lines of a TLE).
+  std::vector<std::string> Strings(const std::string& key, std::size_t count);
   /// A 3×3 matrix given as three rows, or its diagonal as three numbers.
   std::array<double, 9> Matrix3(const std::string& key, const std::array<double, 9>& fallback);
 
