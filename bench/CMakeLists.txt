@@ -1,4 +1,4 @@
-add_executable(magsim_bench main.cpp field_bench.cpp run_bench.cpp montecarlo_bench.cpp)
+add_executable(magsim_bench main.cpp field_bench.cpp run_bench.cpp montecarlo_bench.cpp orbit_bench.cpp)
 target_link_libraries(magsim_bench PRIVATE magsim_fieldmodels magsim_sim benchmark::benchmark
                                            GeographicLib::GeographicLib)
 target_link_libraries(magsim_bench PRIVATE magsim_montecarlo)

@@ -25,3 +25,5 @@ if(MAGSIM_NO_MATPLOTLIB EQUAL 0)
 else()
   message(STATUS "python3-matplotlib not found: the plot_run_script test is skipped")
 endif()
+magsim_add_test(orbit_cli_test orbit_cli_test.cpp LIBS magsim_fieldmodels)
+add_dependencies(orbit_cli_test magsim)  # runs the built binary
