@@ -11,7 +11,6 @@ seed: 20261216
 
 set:
   - "orbit={type: tle, tle_file: leo_sample.tle, tle_name: CBERS 2}"   # relative to the base file
-  - "epoch=2006-06-27T00:00:00Z"
   - "field.truth={model: IGRF12, kind: reference}"
 
 dispersions:
