@@ -53,22 +53,29 @@ PdGains ReadGains(YamlReader r) {
   return g;
 }
 
+// inclination_deg in [0, 180], or sun_synchronous: true and the inclination `sun_synchronous_rad()`
+// returns (the two conflict).
+template <class SunSynchronousInclination>
+double ReadInclination_rad(YamlReader& r, bool& sun_synchronous, SunSynchronousInclination sun_synchronous_rad) {
+  sun_synchronous = r.Bool("sun_synchronous", false);
+  if (sun_synchronous) {
+    if (r.Has("inclination_deg")) {
+      r.Fail("inclination_deg", "conflicts with sun_synchronous: true (set sun_synchronous: false to choose it)");
+    }
+    return sun_synchronous_rad();
+  }
+  const double inc = r.RequiredNumber("inclination_deg");
+  r.Require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be within [0, 180]");
+  return inc * kDegToRad;
+}
+
 void ReadCircularOrbit(YamlReader& r, OrbitConfig& o) {
   const double altitude_km = r.RequiredNumber("altitude_km");
   r.Require(std::isfinite(altitude_km) && altitude_km > 100.0 && altitude_km < 40000.0, "altitude_km",
             "must be between 100 and 40000 km");
   o.altitude_m = altitude_km * 1000.0;
-  o.sun_synchronous = r.Bool("sun_synchronous", false);
-  if (o.sun_synchronous) {
-    if (r.Has("inclination_deg")) {
-      r.Fail("inclination_deg", "conflicts with sun_synchronous: true (set sun_synchronous: false to choose it)");
-    }
-    o.inclination_rad = SunSynchronousInclination_rad(o.altitude_m);
-  } else {
-    const double inc = r.RequiredNumber("inclination_deg");
-    r.Require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be within [0, 180]");
-    o.inclination_rad = inc * kDegToRad;
-  }
+  o.inclination_rad =
+      ReadInclination_rad(r, o.sun_synchronous, [&] { return SunSynchronousInclination_rad(o.altitude_m); });
   const double raan = r.Number("raan_deg", 0.0), u = r.Number("arg_latitude_deg", 0.0);
   r.Require(std::isfinite(raan), "raan_deg", "must be finite");
   r.Require(std::isfinite(u), "arg_latitude_deg", "must be finite");
@@ -100,21 +107,13 @@ void ReadKeplerianOrbit(YamlReader& r, OrbitConfig& o) {
               "perigee altitude must be between 100 and 40000 km");
     k.semi_major_axis_m = (kOrbitReferenceRadius_m + perigee_km * 1000.0) / (1.0 - k.eccentricity);
   }
-  o.sun_synchronous = r.Bool("sun_synchronous", false);
-  if (o.sun_synchronous) {
-    if (r.Has("inclination_deg")) {
-      r.Fail("inclination_deg", "conflicts with sun_synchronous: true (set sun_synchronous: false to choose it)");
-    }
+  k.inclination_rad = ReadInclination_rad(r, o.sun_synchronous, [&] {
     try {
-      k.inclination_rad = SunSynchronousInclinationOfElements_rad(k.semi_major_axis_m, k.eccentricity);
+      return SunSynchronousInclinationOfElements_rad(k.semi_major_axis_m, k.eccentricity);
     } catch (const InputError& e) {
       r.Fail("sun_synchronous", e.what());
     }
-  } else {
-    const double inc = r.RequiredNumber("inclination_deg");
-    r.Require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be within [0, 180]");
-    k.inclination_rad = inc * kDegToRad;
-  }
+  });
   const double raan = r.Number("raan_deg", 0.0), argp = r.Number("arg_perigee_deg", 0.0);
   r.Require(std::isfinite(raan), "raan_deg", "must be finite");
   r.Require(std::isfinite(argp), "arg_perigee_deg", "must be finite");
