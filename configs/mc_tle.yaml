@@ -14,11 +14,8 @@ set:
   - "field.truth={model: IGRF12, kind: reference}"
 
 dispersions:
-  # Full-factorial grid: every satellite gets runs/3 runs whatever the shard split.
-  - name: satellite
-    grid:
-      - {label: delta1_deb, set: {orbit.tle_name: DELTA 1 DEB}}
-      - {label: cbers2, set: {orbit.tle_name: CBERS 2}}
-      - {label: sl12_deb, set: {orbit.tle_name: SL-12 DEB}}
+  # Every satellite of the file as a full-factorial grid: each gets runs/3 runs whatever the shard
+  # split (without `grid: true` a satellite is drawn at random per run).
+  - {name: satellite, tle_catalog: {file: leo_sample.tle, grid: true}}
   - {key: epoch, date_uniform: {from: 2006-06-27T00:00:00Z, to: 2006-06-27T20:00:00Z}}   # anywhere in the orbit
   - {key: spacecraft.initial_attitude_deg, normal: {mean: 0, std: 0.5, size: 3}}

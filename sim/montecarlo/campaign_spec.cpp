@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "dynamics/tle.hpp"
 #include "fieldmodels/input_error.hpp"
 #include "sim/general_format.hpp"
 #include "sim/scenario_config.hpp"
@@ -118,8 +119,8 @@ double NormalMass(double mean, double sd, double lo, double hi) {
 }
 
 Dispersion ReadDispersion(const Where& w) {
-  static const std::set<std::string> kKinds = {"uniform", "normal", "choice", "grid", "date_uniform"};
-  w.RequireMap({"key", "name", "uniform", "normal", "choice", "grid", "date_uniform"});
+  static const std::set<std::string> kKinds = {"uniform", "normal", "choice", "grid", "date_uniform", "tle_catalog"};
+  w.RequireMap({"key", "name", "uniform", "normal", "choice", "grid", "date_uniform", "tle_catalog"});
   Dispersion d;
   d.location = w.Location();
   if (w.Has("key")) d.key = w.Child("key").Text();
@@ -129,9 +130,11 @@ Dispersion ReadDispersion(const Where& w) {
     if (!kind.empty()) w.Child(k).Fail("an entry has exactly one distribution (also has " + kind + ")");
     kind = k;
   }
-  if (kind.empty()) w.Fail("needs one distribution: uniform, normal, choice, grid or date_uniform");
+  if (kind.empty()) w.Fail("needs one distribution: uniform, normal, choice, grid, date_uniform or tle_catalog");
   const Where s = w.Child(kind);
-  if (kind != "choice" && kind != "grid" && d.key.empty()) w.Fail("needs `key`, the dotted scenario key it sets");
+  if (kind != "choice" && kind != "grid" && kind != "tle_catalog" && d.key.empty()) {
+    w.Fail("needs `key`, the dotted scenario key it sets");
+  }
   if (kind == "uniform") {
     d.kind = DispersionKind::kUniform;
     s.RequireMap({"min", "max", "size"});
@@ -164,6 +167,28 @@ Dispersion ReadDispersion(const Where& w) {
       s.Fail("from/to must be UTC ISO-8601 dates such as 2015-01-01 or 2015-01-01T00:00:00Z");
     }
     if (!(d.from.seconds_since_j2000 < d.to.seconds_since_j2000)) s.Child("to").Fail("must be after from");
+  } else if (kind == "tle_catalog") {
+    // Every entry of a TLE file (dynamics/tle.hpp), as a choice (or with grid: true, a grid) of groups
+    // {orbit.type: tle, orbit.tle_file: FILE, orbit.tle_name: NAME}; FILE is relative to this file.
+    s.RequireMap({"file", "grid"});
+    d.kind = s.Has("grid") && s.Child("grid").Text() == "true" ? DispersionKind::kGrid : DispersionKind::kChoice;
+    fs::path path(s.Child("file").Text());
+    if (path.is_relative()) path = fs::path(w.file).parent_path() / path;
+    std::vector<TwoLineElements> catalog;
+    try {
+      catalog = ReadTleFile(path.lexically_normal().string());
+    } catch (const InputError& e) {
+      s.Child("file").Fail(e.what());
+    }
+    std::set<std::string> labels;
+    for (const TwoLineElements& t : catalog) {
+      if (t.name.empty() || t.name.find_first_of(",\"'\t") != std::string::npos || !labels.insert(t.name).second) {
+        s.Child("file").Fail("entry \"" + t.name + "\": tle_catalog needs unique, non-empty names without , \" or '");
+      }
+      d.values.push_back({t.name, {"orbit.type=tle", "orbit.tle_file='" + fs::absolute(path).lexically_normal().string() + "'",
+                                   "orbit.tle_name='" + t.name + "'"}});
+    }
+    if (!w.Has("name")) d.name = "tle_name";
   } else {
     d.kind = kind == "grid" ? DispersionKind::kGrid : DispersionKind::kChoice;
     if (!s.node.IsSequence() || s.node.size() == 0) s.Fail("must be a non-empty list of values or {label, set} groups");
@@ -173,7 +198,7 @@ Dispersion ReadDispersion(const Where& w) {
       if (!labels.insert(d.values.back().label).second) s.Item(i).Fail("duplicate label");
     }
   }
-  d.name = w.Has("name") ? w.Child("name").Text() : d.key;
+  d.name = w.Has("name") ? w.Child("name").Text() : d.name.empty() ? d.key : d.name;
   if (d.name.empty()) w.Fail("a choice/grid of groups needs a `name` (its runs.csv column)");
   for (char c : d.name) {
     if (c == ',' || c == '"' || c == '\n' || c == '\t') w.Child("name").Fail("must not contain , \" tab or newline");

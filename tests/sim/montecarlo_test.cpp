@@ -276,7 +276,7 @@ TEST_F(MonteCarlo, BadDispersionSpecsAreRejectedWithTheKeyPath) {
                    "distribution");
   EXPECT_EQ(message("  - {key: orbit.raan_deg, gaussian: {mean: 0}}\n"),
             file + ":6:27: dispersions[0].gaussian = (…): unknown key (allowed: choice, date_uniform, grid, key, "
-                   "name, normal, uniform)");
+                   "name, normal, tle_catalog, uniform)");
   EXPECT_EQ(message("  - grid: [{set: {orbit.inclination_deg: 45}}]\n"),
             file + ":6:12: dispersions[0].grid[0] = (…): a group of overrides needs a label (it is what runs.csv "
                    "records)");

@@ -139,4 +139,24 @@ TEST(OrbitCli, KeplerianCircularWithoutJ2FliesLikeTheCircularOrbit) {
   }
 }
 
+TEST(OrbitCli, TleCatalogCampaignFliesEverySatelliteOfTheFile) {
+  // docs/montecarlo.md: a grid of C cells gives run i cell i mod C, so 3 runs fly the 3 entries once.
+  const magsim_test::TempDir dir;
+  const fs::path out = dir.path() / "mc";
+  const auto r = RunMagsim("mc " + ShellQuote(std::string(MAGSIM_SOURCE_DIR) + "/configs/mc_tle.yaml") +
+                               " --runs 3 --threads 1 --set duration_s=600 --output " + ShellQuote(out.string()),
+                           dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string runs = Read(out / "runs.csv");
+  for (const char* name : {"DELTA 1 DEB", "CBERS 2", "SL-12 DEB"}) {
+    EXPECT_NE(runs.find(std::string(",") + name + ","), std::string::npos) << name << "\n" << runs;
+  }
+  const auto bad = RunMagsim("mc " + ShellQuote(std::string(MAGSIM_SOURCE_DIR) + "/configs/mc_tle.yaml") +
+                                 " --runs 3 --set " + ShellQuote("orbit.tle_file=no_such.tle") + " --output " +
+                                 ShellQuote((dir.path() / "bad").string()),
+                             dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir.path() / "bad"));
+}
+
 }  // namespace
