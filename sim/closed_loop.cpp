@@ -17,6 +17,7 @@
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/frames.hpp"
 #include "sim/field_source.hpp"
+#include "sim/orbit_source.hpp"
 
 namespace magsim {
 namespace {
@@ -74,7 +75,7 @@ struct ClosedLoopSetup {
   ClosedLoopSetup(const ClosedLoopSetup&) = delete;
   ClosedLoopSetup& operator=(const ClosedLoopSetup&) = delete;
 
-  CircularOrbit orbit;
+  std::unique_ptr<OrbitPropagator> orbit;  // chosen once from orbit.type
   Eigen::Matrix3d inertia;
   RigidBodyPlant plant;
   DiscretePdController controller;
@@ -92,13 +93,16 @@ struct ClosedLoopSetup {
 
 // k* = 2 n (1 + sin ξ_m) J_min (control/bdot_gain.hpp) for this scenario: ξ_m between the orbit
 // normal at the epoch and the truth model's degree-1 dipole axis rotated to I at the epoch.
-double ResolveAvanziniGiuliettiGain(const ScenarioConfig& c, const CircularOrbit& orbit, const Eigen::Matrix3d& inertia,
+// n is the mean motion sqrt(μ/a³), a from the epoch state by vis-viva (the circular orbit's n exactly).
+double ResolveAvanziniGiuliettiGain(const ScenarioConfig& c, OrbitPropagator& orbit, const Eigen::Matrix3d& inertia,
                                     const FieldSource& truth) {
-  const CircularOrbit::State s0 = orbit.At(0.0);
+  const OrbitState s0 = orbit.At(0.0);
+  const double a_m = 1.0 / (2.0 / s0.r_I_m.norm() - s0.v_I_m_s.squaredNorm() / kEarthMu_m3_s2);
+  const double n_rad_s = std::sqrt(kEarthMu_m3_s2 / (a_m * a_m * a_m));
   const Eigen::Vector3d g1 = truth.DegreeOneAtEpoch_nT();
   const Eigen::Vector3d axis_I = R_IE(GreenwichMeanSiderealAngle(c.epoch)) * DipoleAxis_E(g1[0], g1[1], g1[2]);
   const double xi_m = OrbitToMagneticEquatorAngle_rad(s0.r_I_m.cross(s0.v_I_m_s), axis_I);
-  return AvanziniGiuliettiGain_Nms(orbit.mean_motion_rad_s(), SmallestPrincipalInertia_kgm2(inertia), xi_m);
+  return AvanziniGiuliettiGain_Nms(n_rad_s, SmallestPrincipalInertia_kgm2(inertia), xi_m);
 }
 
 // The flight-mode stage of every loop, decided once: the mode list (one pd mode when only
@@ -111,7 +115,7 @@ void MakeFlightModes(const ScenarioConfig& c, ClosedLoopSetup& setup) {
   const double period_s = c.step_s * c.StepsPerControlSample();
   BdotParameters bdot{f.bdot.variant, f.bdot.gain, period_s};
   if (f.HasBdot()) {
-    if (f.bdot.gain_avanzini_giulietti) bdot.gain = ResolveAvanziniGiuliettiGain(c, setup.orbit, setup.inertia, setup.truth);
+    if (f.bdot.gain_avanzini_giulietti) bdot.gain = ResolveAvanziniGiuliettiGain(c, *setup.orbit, setup.inertia, setup.truth);
     setup.bdot_gain = f.bdot.variant == BdotVariant::kBangBang ? std::nan("") : bdot.gain;
   }
   RodSet rods;  // today's rods: x and z, one limit
@@ -120,7 +124,7 @@ void MakeFlightModes(const ScenarioConfig& c, ClosedLoopSetup& setup) {
 }
 
 ClosedLoopSetup::ClosedLoopSetup(const ScenarioConfig& c)
-    : orbit(c.orbit),
+    : orbit(MakeOrbitPropagator(c)),
       inertia(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(c.spacecraft.inertia_kgm2.data()) *
               c.spacecraft.inertia_scale),
       plant(inertia),
@@ -176,7 +180,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   const int log_ratio = sink ? c.StepsPerLogSample() : 0;
 
   ClosedLoopSetup setup(c);
-  const CircularOrbit& orbit = setup.orbit;
+  OrbitPropagator& orbit = *setup.orbit;
   const Eigen::Matrix3d& inertia = setup.inertia;
   const RigidBodyPlant& plant = setup.plant;
   const DiscretePdController& controller = setup.controller;
@@ -193,13 +197,13 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
 
   // Initial state: attitude relative to O and rate relative to O (docs/CONVENTIONS.md).
   {
-    const CircularOrbit::State s0 = orbit.At(0.0);
+    const OrbitState s0 = orbit.At(0.0);
     const Eigen::Matrix3d R_OI0 = R_OI(s0.r_I_m, s0.v_I_m_s);
     const auto& a = c.spacecraft.initial_attitude_rad;
     const Eigen::Matrix3d R_BO0 = R_BO_Nonlinear({a[0], a[1], a[2]});
     const Eigen::Matrix3d R_IB0 = (R_BO0 * R_OI0).transpose();
     const Eigen::Vector3d w_BI_B0 =
-        ToVector(c.spacecraft.initial_rate_rad_s) + R_BO0 * w_OI_O(orbit.mean_motion_rad_s());
+        ToVector(c.spacecraft.initial_rate_rad_s) + R_BO0 * orbit.AngularVelocity_OI_O(s0);
     for (Loop& L : loops) {
       // Derivative on the measurement: the filter starts at its steady value −attitude, so t = 0 gives
       // no kick. On the error it starts at 0, as a transfer-function block does.
@@ -214,12 +218,11 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   std::size_t command_cursor = 0;
   OrbitSample sample;
   const double settle_band = c.metrics.settling_band_rad;
-  const Eigen::Vector3d w_OI_O_rad_s = w_OI_O(orbit.mean_motion_rad_s());
 
   for (long long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * dt;  // integer tick → time, no accumulated sum
     const bool last = k == steps;
-    const CircularOrbit::State s = orbit.At(t);
+    const OrbitState s = orbit.At(t);
     sample.r_I_m = s.r_I_m;
     sample.R_OI = R_OI(s.r_I_m, s.v_I_m_s);
     sample.R_IE = R_IE(GreenwichMeanSiderealAngle(c.epoch.PlusSeconds(t)));
@@ -263,7 +266,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
       if (control_sample && L.modes) {
         // The flight-mode stage. Until the sensing stage exists, the B-dot law reads the true field in
         // body axes (a perfect magnetometer); unloading uses the allocation's field.
-        const Eigen::Vector3d w_BO_B = L.body.w_BI_B_rad_s - R_BO * w_OI_O_rad_s;
+        const Eigen::Vector3d w_BO_B = L.body.w_BI_B_rad_s - R_BO * orbit.AngularVelocity_OI_O(s);
         const Eigen::Vector3d B_used_B = L.B_model_I ? Eigen::Vector3d(R_BI * *L.B_model_I) : B_true_B;
         L.mode_decision = L.modes->Sample(k / control_ratio, {B_true_B, L.body.w_BI_B_rad_s.norm(), w_BO_B.norm(),
                                                               L.body.wheel_momentum_Nms, B_used_B});
