@@ -52,6 +52,8 @@ actuators:
   rods:
     # (chosen) 30 A·m² per rod: the class of torque rods flown on 50–150 kg satellites (for
     # example ZARM's MT30 series); a spacecraft of 30–40 kg·m² needs tens of A·m² to detumble in hours.
+    # Rods on x and z (today's actuator layout); issue 11 asks for x, y and z, which needs the rod
+    # axes of the sensors issue (not merged into this branch yet).
     max_dipole_Am2: 30
   # (chosen) a small momentum wheel: 20 mN·m, 4 N·m·s.
   wheel: {max_torque_Nm: 0.02, max_momentum_Nms: 4}
@@ -67,6 +69,8 @@ disturbances:
 field:
   truth: {model: IGRF12, kind: reference}
 
+# Issue 11 asks for dipole / igrf / mag; the magnetometer-allocation loop (mag) needs the sensors
+# issue, so the third loop is the ideal one for now.
 loops:
   - {name: ideal, actuation: ideal}
   - {name: dipole, actuation: allocation, model: {model: IGRF12, kind: dipole}}
