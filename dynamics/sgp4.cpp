@@ -36,6 +36,7 @@ const char* Sgp4ErrorText(Sgp4Error e) {
     case Sgp4Error::kPerturbedEccentricity: return "perturbed eccentricity outside [0, 1] (SGP4 error 3)";
     case Sgp4Error::kSemiLatusRectum: return "semi-latus rectum < 0 (SGP4 error 4)";
     case Sgp4Error::kDecayed: return "radius below one Earth radius: the satellite has decayed (SGP4 error 6)";
+    case Sgp4Error::kNotFinite: return "the SGP4 formulas gave a non-finite state (degenerate elements)";
   }
   return "unknown SGP4 error";
 }
@@ -251,6 +252,7 @@ Sgp4State Sgp4::Propagate(double t) const {
   out.r_TEME_km = (mrt * kRe_km) * U;
   out.v_TEME_km_s = (mvt * U + rvdot * V) * velocity_unit_km_s;
   if (mrt < 1.0) out.error = Sgp4Error::kDecayed;
+  if (!out.r_TEME_km.allFinite() || !out.v_TEME_km_s.allFinite()) out.error = Sgp4Error::kNotFinite;
   return out;
 }
 

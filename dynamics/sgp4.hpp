@@ -29,6 +29,7 @@ enum class Sgp4Error {
   kPerturbedEccentricity = 3,  ///< perturbed e outside [0, 1] (SDP4 only)
   kSemiLatusRectum = 4,        ///< p < 0
   kDecayed = 6,                ///< radius < 1 Earth radius: the satellite has decayed
+  kNotFinite = 100,            ///< magsim's own: the formulas gave a non-finite state (degenerate input)
 };
 const char* Sgp4ErrorText(Sgp4Error e);
 
@@ -45,7 +46,8 @@ class Sgp4 {
   /// range, the set decayed at its epoch).
   Sgp4(const TwoLineElements& tle, const std::string& where);
 
-  /// State at `minutes_since_epoch` (any sign). Never throws; allocation-free; errors in `error`.
+  /// State at `minutes_since_epoch` (any sign). Never throws; allocation-free; errors in `error`
+  /// (a non-finite state is reported as kNotFinite, never returned as kNone).
   Sgp4State Propagate(double minutes_since_epoch) const;
 
   const UtcTime& epoch() const { return epoch_; }

@@ -33,7 +33,12 @@ std::string_view Columns(std::string_view line, int first, int last) {
   return line.substr(static_cast<std::size_t>(first - 1), static_cast<std::size_t>(last - first + 1));
 }
 
-std::string Quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string Quoted(std::string_view s) {
+  std::string q(1, '"');  // built by appending: GCC 12 warns (-Wrestrict, falsely) on "\"" + string
+  q.append(s);
+  q.push_back('"');
+  return q;
+}
 
 std::string ColumnText(int first, int last) {
   return "columns " + std::to_string(first) + "-" + std::to_string(last);
@@ -43,16 +48,16 @@ std::string ColumnText(int first, int last) {
 double Decimal(std::string_view line, int first, int last, const char* field, const std::string& where) {
   const std::string_view raw = Columns(line, first, last);
   std::string_view s = Trim(raw);
-  std::string text(s);
-  // A leading "+" or a bare ".5" are valid in TLEs; from_chars wants neither sign nor missing digit.
+  // A leading "+" or a bare ".5" are valid in TLEs; from_chars accepts neither, so the digits are
+  // copied behind a "0" into a small buffer (a field is at most 12 columns).
   bool negative = false;
-  if (!text.empty() && (text[0] == '+' || text[0] == '-')) {
-    negative = text[0] == '-';
-    text.erase(0, 1);
+  if (!s.empty() && (s.front() == '+' || s.front() == '-')) {
+    negative = s.front() == '-';
+    s.remove_prefix(1);
   }
-  bool digit_seen = false, ok = !text.empty();
+  bool digit_seen = false, ok = !s.empty();
   int points = 0;
-  for (char c : text) {
+  for (char c : s) {
     if (std::isdigit(static_cast<unsigned char>(c))) digit_seen = true;
     else if (c == '.') ++points;
     else ok = false;
@@ -60,9 +65,11 @@ double Decimal(std::string_view line, int first, int last, const char* field, co
   ok = ok && digit_seen && points <= 1;
   double value = 0.0;
   if (ok) {
-    if (text[0] == '.') text.insert(0, "0");
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    ok = ec == std::errc() && end == text.data() + text.size() && std::isfinite(value);
+    char buffer[16] = {'0'};
+    const std::size_t n = s.copy(buffer + 1, sizeof buffer - 1);
+    const char* end = buffer + 1 + n;
+    const auto [stop, ec] = std::from_chars(buffer, end, value);
+    ok = ec == std::errc() && stop == end && std::isfinite(value);
   }
   if (!ok) Fail(where, std::string(field) + " (" + ColumnText(first, last) + ") = " + Quoted(raw) + ": not a number");
   return negative ? -value : value;
