@@ -33,7 +33,13 @@ std::string_view Columns(std::string_view line, int first, int last) {
   return line.substr(static_cast<std::size_t>(first - 1), static_cast<std::size_t>(last - first + 1));
 }
 
-std::string Quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "\"" + std::string(s) once inlined.
+std::string Quoted(std::string_view s) {
+  std::string quoted;
+  quoted.reserve(s.size() + 2);
+  quoted.append(1, '"').append(s).append(1, '"');
+  return quoted;
+}
 
 std::string ColumnText(int first, int last) {
   return "columns " + std::to_string(first) + "-" + std::to_string(last);
@@ -60,9 +66,10 @@ double Decimal(std::string_view line, int first, int last, const char* field, co
   ok = ok && digit_seen && points <= 1;
   double value = 0.0;
   if (ok) {
-    if (text[0] == '.') text.insert(0, "0");
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    ok = ec == std::errc() && end == text.data() + text.size() && std::isfinite(value);
+    // A leading '.' gets a '0' (appended, not inserted: GCC 12 warns falsely on insert(0, …)).
+    const std::string digits = text[0] == '.' ? std::string(1, '0').append(text) : text;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    ok = ec == std::errc() && end == digits.data() + digits.size() && std::isfinite(value);
   }
   if (!ok) Fail(where, std::string(field) + " (" + ColumnText(first, last) + ") = " + Quoted(raw) + ": not a number");
   return negative ? -value : value;
