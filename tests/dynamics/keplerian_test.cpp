@@ -168,6 +168,17 @@ TEST(dynamics_keplerian, CircularWithoutJ2EqualsCircularOrbit) {
   (void)circular;
 }
 
+TEST(dynamics_keplerian, SunSynchronousInclinationOfElements) {
+  // e = 0 reproduces the circular-orbit function (tested in orbit_test against literal constants);
+  // for e > 0 the node rate, re-evaluated here, is 2π per tropical year.
+  EXPECT_NEAR(SunSynchronousInclinationOfElements_rad(kRe + 500e3, 0.0), SunSynchronousInclination_rad(500e3), 1e-14);
+  const double a = 7200e3, e = 0.05;
+  const double i = SunSynchronousInclinationOfElements_rad(a, e);
+  const double n = std::sqrt(kMu / (a * a * a)), p = a * (1 - e * e);
+  const double rate = -1.5 * n * kJ2 * (kRe / p) * (kRe / p) * std::cos(i);
+  EXPECT_NEAR(rate / (2 * kPi / (365.2421897 * 86400.0)), 1.0, 1e-12);
+}
+
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
