@@ -189,16 +189,16 @@ TwoLineElements ParseTle(std::string_view line1_in, std::string_view line2_in, c
   CheckRange(t.raan_deg, 0.0, 360.0, false, "right ascension of the node [deg]", where2);
   {
     const std::string_view e = Columns(l2, 27, 33);
-    double value = 0.0, scale = 0.1;
     for (char c : e) {
       if (!std::isdigit(static_cast<unsigned char>(c))) {
         Fail(where2, "eccentricity (" + ColumnText(27, 33) + ") = " + Quoted(e) +
                          ": must be 7 digits with an implied leading \"0.\" (so 0 <= e < 1)");
       }
-      value += (c - '0') * scale;
-      scale *= 0.1;
     }
-    t.eccentricity = value;
+    // "0." + the digits, read as one decimal: the nearest double to the printed value (echoed as typed).
+    char text[9] = {'0', '.'};
+    e.copy(text + 2, 7);
+    std::from_chars(text, text + 9, t.eccentricity);
   }
   t.arg_perigee_deg = Decimal(l2, 35, 42, "argument of perigee", where2);
   CheckRange(t.arg_perigee_deg, 0.0, 360.0, false, "argument of perigee [deg]", where2);
