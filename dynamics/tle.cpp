@@ -33,7 +33,13 @@ std::string_view Columns(std::string_view line, int first, int last) {
   return line.substr(static_cast<std::size_t>(first - 1), static_cast<std::size_t>(last - first + 1));
 }
 
-std::string Quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "\"" + std::string(s) once inlined.
+std::string Quoted(std::string_view s) {
+  std::string quoted;
+  quoted.reserve(s.size() + 2);
+  quoted.append(1, '"').append(s).append(1, '"');
+  return quoted;
+}
 
 std::string ColumnText(int first, int last) {
   return "columns " + std::to_string(first) + "-" + std::to_string(last);
@@ -60,9 +66,10 @@ double Decimal(std::string_view line, int first, int last, const char* field, co
   ok = ok && digit_seen && points <= 1;
   double value = 0.0;
   if (ok) {
-    if (text[0] == '.') text.insert(0, "0");
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    ok = ec == std::errc() && end == text.data() + text.size() && std::isfinite(value);
+    // A leading '.' gets a '0' (appended, not inserted: GCC 12 warns falsely on insert(0, …)).
+    const std::string digits = text[0] == '.' ? std::string(1, '0').append(text) : text;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    ok = ec == std::errc() && end == digits.data() + digits.size() && std::isfinite(value);
   }
   if (!ok) Fail(where, std::string(field) + " (" + ColumnText(first, last) + ") = " + Quoted(raw) + ": not a number");
   return negative ? -value : value;
@@ -182,16 +189,16 @@ TwoLineElements ParseTle(std::string_view line1_in, std::string_view line2_in, c
   CheckRange(t.raan_deg, 0.0, 360.0, false, "right ascension of the node [deg]", where2);
   {
     const std::string_view e = Columns(l2, 27, 33);
-    double value = 0.0, scale = 0.1;
     for (char c : e) {
       if (!std::isdigit(static_cast<unsigned char>(c))) {
         Fail(where2, "eccentricity (" + ColumnText(27, 33) + ") = " + Quoted(e) +
                          ": must be 7 digits with an implied leading \"0.\" (so 0 <= e < 1)");
       }
-      value += (c - '0') * scale;
-      scale *= 0.1;
     }
-    t.eccentricity = value;
+    // "0." + the digits, read as one decimal: the nearest double to the printed value (echoed as typed).
+    char text[9] = {'0', '.'};
+    e.copy(text + 2, 7);
+    std::from_chars(text, text + 9, t.eccentricity);
   }
   t.arg_perigee_deg = Decimal(l2, 35, 42, "argument of perigee", where2);
   CheckRange(t.arg_perigee_deg, 0.0, 360.0, false, "argument of perigee [deg]", where2);
