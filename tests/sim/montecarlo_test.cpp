@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +18,9 @@
 #include <thread>
 
 #include "fieldmodels/input_error.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/general_format.hpp"
+#include "sim/scenario_config.hpp"
 #include "sim/montecarlo/campaign.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/merge.hpp"
@@ -332,6 +336,48 @@ TEST(MonteCarloSampling, SeedsAreDistinctAndFixed) {
   EXPECT_EQ(RunSeed(7, 0), RunSeed(7, 0));
   EXPECT_NE(RunSeed(7, 0), RunSeed(7, 1));
   EXPECT_NE(RunSeed(7, 0), RunSeed(8, 0));
+}
+
+// Flight modes (issue 11). Truth: each run flown again directly with RunClosedLoop from the row's own
+// draw; the row's <loop>_detumble_time_s must be that run's detumble time (empty when it never
+// ended), and summary.json's never_detumbled_fraction the count of empty cells over the runs.
+TEST_F(MonteCarlo, DetumbleTimesComeFromTheRunsAndNeverDetumbledIsCounted) {
+  const fs::path p = dir_ / "mc_detumble.yaml";
+  std::ofstream(p) << "base: " << MAGSIM_SOURCE_DIR << "/configs/cubesat_detumble.yaml\n"
+                   << "runs: 4\nseed: 3\nset: [duration_s=9000, output.log_interval_s=0]\n"
+                   << "dispersions:\n  - {key: spacecraft.initial_rate_deg_s, uniform: {min: -12, max: 12, size: 3}}\n";
+  const CampaignSpec spec = LoadCampaignSpec(p.string());
+  RunCampaign(spec, Options("run"));
+  std::ifstream in(dir_ / "run" / "runs.csv");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = SplitCsvLine(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_LT(column("igrf_detumble_time_s"), header.size());
+  int never = 0, rows = 0;
+  while (std::getline(in, line)) {
+    const auto f = SplitCsvLine(line);
+    const RunDraw draw = DrawRun(spec, RowIndex(line));
+    const RunSummary direct = RunClosedLoop(LoadScenarioConfig(spec.base_path, draw.overrides));
+    for (const LoopMetrics& m : direct.loops) {
+      const std::string& cell = f[column(m.name + "_detumble_time_s")];
+      if (std::isfinite(m.detumble_time_s)) {
+        EXPECT_EQ(std::strtod(cell.c_str(), nullptr), m.detumble_time_s) << m.name << " row " << rows;
+      } else {
+        EXPECT_EQ(cell, "") << m.name << " row " << rows;
+        if (m.name == "igrf") ++never;
+      }
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  const std::string summary = ReadFile(dir_ / "run" / "summary.json");
+  std::ostringstream expected;
+  expected << "\"never_detumbled_fraction\": " << FormatDouble(never / 4.0);
+  EXPECT_NE(summary.find("\"detumble_time_s\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find(expected.str()), std::string::npos) << expected.str() << "\n" << summary;
 }
 
 }  // namespace
