@@ -12,6 +12,8 @@ add_library(magsim_sim
   thread_placement.cpp
   progress.cpp
   interrupt.cpp
+  signal_cleanup.cpp
+  output_directory.cpp
   run_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,12 +1,14 @@
 #pragma once
 /// An output file that appears under its final name only when complete: data goes to a temporary
 /// file beside the target, Commit() flushes and renames it (atomic on POSIX), and a destructor
-/// without Commit() — an error or exception path — removes the temporary. A crash leaves at most a
-/// `.tmp` file, never a half-written target.
+/// without Commit() — an error or exception path — removes the temporary. The temporary
+/// `<path>.tmp.<pid>` is registered with sim/signal_cleanup.hpp, so a fatal SIGINT/SIGTERM removes
+/// it too; after kill -9 it is left until the next writer of the same file removes it (the
+/// constructor sweeps `<path>.tmp.<pid>` of dead processes, sim/output_directory.hpp). Never a
+/// half-written target.
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <vector>
 
 namespace magsim {
 
@@ -26,25 +28,12 @@ class AtomicOutputFile {
   std::string path_;
   std::string temp_path_;
   std::ofstream out_;
+  int cleanup_slot_{-1};
   bool committed_{false};
 };
 
 /// Creates `directory` and its parents if needed (the target of `--output`). Throws InputError
 /// naming the flag, the directory and the system's reason.
 void CreateOutputDirectory(const std::string& directory);
-
-/// CreateOutputDirectory for a command that may still fail before its first file is complete: the
-/// destructor removes the directories this object created that are still empty, so a failed run
-/// leaves no empty `--output` directory behind. Directories that existed before are never touched.
-class OutputDirectory {
- public:
-  explicit OutputDirectory(const std::string& directory);
-  ~OutputDirectory();
-  OutputDirectory(const OutputDirectory&) = delete;
-  OutputDirectory& operator=(const OutputDirectory&) = delete;
-
- private:
-  std::vector<std::filesystem::path> created_;  ///< deepest first
-};
 
 }  // namespace magsim

@@ -15,6 +15,7 @@
 #include "fieldmodels/model_catalog.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/general_format.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/studies/truncation_error.hpp"
 
 namespace magsim {
@@ -239,6 +240,9 @@ void AddFieldSubcommand(CLI::App& app) {
   cmd->add_option("--orbits", recommend->orbits, "--recommend-degree: orbits sampled (15, about one day)")->needs(rec);
   cmd->add_option("--step-s", recommend->step_s, "--recommend-degree: sample step [s] (10)")->needs(rec);
   cmd->callback([options, recommend, recommend_flag] {
+    // Ctrl-C ends the command at once (it may be blocked reading stdin) and removes the temporary
+    // of --output first.
+    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
     if (*recommend_flag) {
       recommend->model = options->model;
       recommend->data_dir = options->data_dir;

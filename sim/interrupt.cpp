@@ -4,10 +4,13 @@
 #include <csignal>
 #include <ctime>
 
+#include "sim/signal_cleanup.hpp"
+
 namespace magsim {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
+volatile std::sig_atomic_t g_die_at_once = 0;
 std::atomic<long long> g_first_signal_ms{0};  // lock-free, hence usable in a handler
 static_assert(std::atomic<long long>::is_always_lock_free);
 
@@ -21,22 +24,28 @@ long long MonotonicMs() {
   return static_cast<long long>(now.tv_sec) * 1000 + now.tv_nsec / 1000000;
 }
 
+// Removes what a killed process would leave half-written, then dies by `sig` (status 128 + sig).
+void DieBySignal(int sig) {
+  RemoveRegisteredTemporaries();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
 extern "C" void OnSignal(int sig) {
   const long long now_ms = MonotonicMs();
   if (g_signal == 0) {
     g_first_signal_ms = now_ms;
     g_signal = sig;
+    if (g_die_at_once) DieBySignal(sig);
     return;
   }
-  if (now_ms - g_first_signal_ms >= kRepeatIsNewRequest_ms) {  // the user insists: stop now
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-  }
+  if (now_ms - g_first_signal_ms >= kRepeatIsNewRequest_ms) DieBySignal(sig);  // the user insists
 }
 
 }  // namespace
 
-void InstallInterruptHandlers() {
+void InstallInterruptHandlers(InterruptMode mode) {
+  g_die_at_once = mode == InterruptMode::kRemoveTemporariesAndDie;
   struct sigaction action {};
   action.sa_handler = OnSignal;
   sigemptyset(&action.sa_mask);

@@ -1,9 +1,15 @@
 #pragma once
-/// Ctrl-C (SIGINT) and SIGTERM as a request to stop cleanly: long jobs poll InterruptRequested()
-/// at safe points and throw Interrupted, so destructors remove temporary files and the directories
-/// a run created, and a campaign journals the runs it finished. A second signal more than half a
-/// second after the first kills at once (a repeat within that time is the same request delivered
-/// twice). Killing is still safe: outputs only ever appear complete.
+/// Ctrl-C (SIGINT) and SIGTERM in the commands that write files. Two modes:
+/// - kStopAtSafePoints (`run`, `mc`): a request to stop cleanly. Long jobs poll InterruptRequested()
+///   at safe points and throw Interrupted, so destructors remove the staging directory and
+///   temporary files, and a campaign journals the runs it finished. A second signal more than half
+///   a second after the first kills at once (a repeat within that time is the same request
+///   delivered twice).
+/// - kRemoveTemporariesAndDie (`field --output`, `study`, `mc merge`): short commands that may block
+///   on their input; the first signal kills at once.
+/// Whenever a signal kills, the handler first removes the registered temporaries
+/// (sim/signal_cleanup.hpp) and then dies by the signal, so the shell reports 130 (SIGINT) or 143
+/// (SIGTERM) and no partial output is left. Outputs only ever appear complete either way.
 #include <stdexcept>
 #include <string>
 
@@ -14,9 +20,10 @@ class Interrupted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Installs the handlers for SIGINT and SIGTERM. Only `magsim run` and `magsim mc` do:
-/// the other commands are short, and Ctrl-C should end them (or a `field` reading stdin) at once.
-void InstallInterruptHandlers();
+enum class InterruptMode { kStopAtSafePoints, kRemoveTemporariesAndDie };
+
+/// Installs the handlers for SIGINT and SIGTERM; every command that writes files calls it.
+void InstallInterruptHandlers(InterruptMode mode = InterruptMode::kStopAtSafePoints);
 /// True once a handled signal has arrived.
 bool InterruptRequested();
 /// The signal that arrived (0 if none); the exit status is 128 + it, as for a shell.

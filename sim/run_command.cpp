@@ -15,6 +15,7 @@
 #include "sim/atomic_file.hpp"
 #include "sim/general_format.hpp"
 #include "sim/interrupt.hpp"
+#include "sim/output_directory.hpp"
 #include "sim/progress.hpp"
 #include "sim/run_outputs.hpp"
 
@@ -22,31 +23,35 @@ namespace magsim {
 namespace fs = std::filesystem;
 namespace {
 
-// The loop logs in `directory` other than `written`, sorted by name.
-std::vector<std::string> StaleLoopLogs(const std::string& directory, const std::vector<std::string>& written) {
+// The names among `carried` (entries of the previous run's directory that this run did not write)
+// that are loop logs, as paths in the final directory.
+std::vector<std::string> CarriedLoopLogs(const std::string& directory, const std::vector<std::string>& carried) {
   const std::string header = LoopCsvHeader();
-  std::vector<std::string> stale;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(directory, ec)) {
-    const fs::path& p = entry.path();
-    if (p.extension() != ".csv" || std::find(written.begin(), written.end(), p.string()) != written.end()) continue;
+  std::vector<std::string> logs;
+  for (const std::string& name : carried) {
+    const fs::path p = fs::path(directory) / name;
+    if (p.extension() != ".csv") continue;
     std::ifstream in(p);
     std::string first_line;
-    if (std::getline(in, first_line) && first_line + "\n" == header) stale.push_back(p.string());
+    if (std::getline(in, first_line) && first_line + "\n" == header) logs.push_back(p.string());
   }
-  std::sort(stale.begin(), stale.end());
-  return stale;
+  return logs;
 }
 
 }  // namespace
 
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs,
                        bool show_progress) {
-  const OutputDirectory output_directory(directory);  // removed again if the run fails before writing
-  std::vector<std::string> log_paths;
+  // Everything is written into a staging directory that replaces `directory` as a whole at the end
+  // (sim/output_directory.hpp); a failed or interrupted run leaves the old directory untouched.
+  StagedOutputDirectory staged(directory);
+  const fs::path stage = staged.path();
+  std::vector<std::string> log_names;
   if (config.log_interval_s > 0) {
-    for (const auto& loop : config.loops) log_paths.push_back((fs::path(directory) / (loop.name + ".csv")).string());
+    for (const auto& loop : config.loops) log_names.push_back(loop.name + ".csv");
   }
+  std::vector<std::string> log_paths;
+  for (const std::string& name : log_names) log_paths.push_back((stage / name).string());
   std::optional<AsyncLoopLogs> logs;
   SampleSink sink;
   if (!log_paths.empty()) {
@@ -66,19 +71,20 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   // The summaries are written while the log writer drains its last samples; then, everything
   // being complete, the files appear under their names.
   if (logs) logs->Close();
-  AtomicOutputFile json((fs::path(directory) / "summary.json").string());
+  AtomicOutputFile json((stage / "summary.json").string());
   WriteSummaryJson(config, summary, json.stream());
-  AtomicOutputFile csv((fs::path(directory) / "summary.csv").string());
+  AtomicOutputFile csv((stage / "summary.csv").string());
   WriteSummaryCsv(summary, csv.stream());
   if (logs) logs->Finish();
-  std::vector<std::string> written = log_paths;
   json.Commit();
   csv.Commit();
-  written.push_back(json.path());
-  written.push_back(csv.path());
+  const std::vector<std::string> carried = staged.Commit();
   if (outputs) {
-    outputs->files = written;
-    outputs->stale_logs = StaleLoopLogs(directory, written);
+    outputs->files.clear();
+    for (const std::string& name : log_names) outputs->files.push_back((fs::path(directory) / name).string());
+    outputs->files.push_back((fs::path(directory) / "summary.json").string());
+    outputs->files.push_back((fs::path(directory) / "summary.csv").string());
+    outputs->stale_logs = CarriedLoopLogs(directory, carried);
   }
   return summary;
 }

@@ -15,12 +15,15 @@ namespace magsim {
 
 struct RunOutputs {
   std::vector<std::string> files;  ///< written, in order
-  /// Loop logs (files with the loop-log header) already in the directory that this run did not
-  /// write: left from an earlier run with other loops or logging on. Kept, but worth a warning.
+  /// Loop logs (files with the loop-log header) of the previous directory that this run did not
+  /// write: left from an earlier run with other loops or logging on. Carried over into the new
+  /// directory (hard links), but worth a warning.
   std::vector<std::string> stale_logs;
 };
 
-/// Runs `config` and writes its outputs into `directory` (created if needed). Throws InputError.
+/// Runs `config` and writes its outputs into a staging directory that then replaces `directory` as a
+/// whole (sim/output_directory.hpp); the previous directory's other entries are carried over.
+/// Throws InputError, or Interrupted after SIGINT/SIGTERM (the old directory is then untouched).
 /// `show_progress`: a progress display on stderr once the run has taken more than a second.
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs = nullptr,
                        bool show_progress = false);

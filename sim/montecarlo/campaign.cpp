@@ -10,6 +10,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/interrupt.hpp"
+#include "sim/output_directory.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"
 
@@ -21,6 +22,10 @@ namespace fs = std::filesystem;
 fs::path PrepareDirectory(const std::string& dir) {
   if (dir.empty()) throw InputError("--output: required (the campaign directory)");
   CreateOutputDirectory(dir);
+  // The journal stays in place across kills (that is what --resume reads), so the directory is not
+  // swapped as a whole; what killed writers left here is swept instead.
+  RemoveStaleTemporaries(dir);
+  RemoveStaleTemporaries(fs::path(dir) / "logs");
   return dir;
 }
 

@@ -48,6 +48,7 @@ void AddMonteCarloSubcommand(CLI::App& app) {
   merge->add_option("inputs", o->merge_inputs, "Shard output directories")->required();
   merge->add_option("--output", o->merge_output, "Merged output directory")->required();
   merge->callback([o] {
+    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);  // short; writes only at the end
     mc::MergeCampaigns(o->merge_inputs, o->merge_output);
     std::fprintf(stderr, "mc merge: wrote %s/runs.csv, summary.json, histogram.csv\n", o->merge_output.c_str());
   });

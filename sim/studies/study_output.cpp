@@ -7,6 +7,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/general_format.hpp"
+#include "sim/output_directory.hpp"
 
 namespace magsim {
 namespace fs = std::filesystem;
@@ -50,16 +51,19 @@ std::vector<std::string> StudyOutput::FileNames() const {
 }
 
 void StudyOutput::Commit(const std::string& directory) {
-  const OutputDirectory output_directory(directory);  // removed again if a write fails
-  // Open every temporary first so that a write error leaves none of the targets replaced.
-  std::vector<std::unique_ptr<AtomicOutputFile>> files;
+  // The files go into a staging directory that replaces `directory` as a whole
+  // (sim/output_directory.hpp): a failed write leaves the old directory as it was.
+  StagedOutputDirectory staged(directory);
+  const fs::path stage = staged.path();
   for (const auto& t : tables_) {
-    files.push_back(std::make_unique<AtomicOutputFile>((fs::path(directory) / t->file_name()).string()));
-    files.back()->stream() << t->text();
+    AtomicOutputFile file((stage / t->file_name()).string());
+    file.stream() << t->text();
+    file.Commit();
   }
-  files.push_back(std::make_unique<AtomicOutputFile>((fs::path(directory) / "summary.json").string()));
-  files.back()->stream() << summary_text_.str();
-  for (auto& f : files) f->Commit();
+  AtomicOutputFile summary((stage / "summary.json").string());
+  summary.stream() << summary_text_.str();
+  summary.Commit();
+  staged.Commit();
 }
 
 }  // namespace magsim

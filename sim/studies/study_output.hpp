@@ -1,8 +1,9 @@
 #pragma once
 /// The files of one `magsim study` run: CSV tables (a header with units, then rows) and summary.json.
-/// Everything is kept in memory until Commit, which creates the directory and writes each file
-/// through AtomicOutputFile, so a failing study (bad configuration, model outside its validity) leaves
-/// no output at all, and a crash leaves no half-written file.
+/// Everything is kept in memory until Commit, which writes the files into a staging directory that
+/// then replaces the output directory as a whole (sim/output_directory.hpp), so a failing study
+/// (bad configuration, model outside its validity) leaves no output at all, and a crash or a signal
+/// leaves neither a half-written file nor a directory mixing two runs.
 #include <initializer_list>
 #include <memory>
 #include <sstream>
@@ -47,7 +48,7 @@ class StudyOutput {
   JsonWriter& summary() { return summary_writer_; }
   /// File names that Commit will write, tables first, then summary.json.
   std::vector<std::string> FileNames() const;
-  /// Creates `directory` and writes every file; throws InputError if it cannot.
+  /// Writes every file and puts the directory in place; throws InputError if it cannot.
   void Commit(const std::string& directory);
 
  private:

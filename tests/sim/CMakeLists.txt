@@ -25,3 +25,5 @@ if(MAGSIM_NO_MATPLOTLIB EQUAL 0)
 else()
   message(STATUS "python3-matplotlib not found: the plot_run_script test is skipped")
 endif()
+magsim_add_test(output_directory_test output_directory_test.cpp LIBS magsim_sim)
+add_dependencies(output_directory_test magsim)  # the kill and signal cases run the built binary
