@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "constants.hpp"
+#include "field_model.hpp"
 #include "input_error.hpp"
 
 namespace magsim {
@@ -42,7 +43,7 @@ class LineReader {
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value)) {
-      Fail(std::string("bad number \"") + std::string(token) + "\" for " + what);
+      Fail("bad number " + QuoteForMessage(token) + " for " + what);
     }
     return value;
   }
@@ -50,7 +51,7 @@ class LineReader {
   int Integer(std::string_view token, const char* what) const {
     const double v = Number(token, what);
     if (v != std::floor(v) || std::fabs(v) > 1e6) {
-      Fail(std::string("expected an integer for ") + what + ", got \"" + std::string(token) + "\"");
+      Fail(std::string("expected an integer for ") + what + ", got " + QuoteForMessage(token));
     }
     return static_cast<int>(v);
   }
@@ -78,6 +79,36 @@ class LineReader {
 
 std::string Str(int v) { return std::to_string(v); }
 
+// Bounds that no real model comes near and that keep every field inside the evaluation range
+// (field_model.hpp) finite: |g|, |h| peak at 31 543 nT (IGRF g10 in 1900), secular variation at
+// ~150 nT/yr, and IGRF-14 has 27 epochs.
+constexpr double kMaxCoefficient_nT = 1e6;
+constexpr double kMaxSecularVariation_nT_yr = 1e5;
+constexpr int kMaxEpochs = 1000;
+
+struct Limit {
+  double value;
+  const char* text;  // for the message
+};
+constexpr Limit kCoefficientLimit{kMaxCoefficient_nT, "1e6 nT"};
+constexpr Limit kSecularVariationLimit{kMaxSecularVariation_nT_yr, "1e5 nT/yr"};
+
+double Coefficient(const LineReader& r, std::string_view token, const char* what, Limit limit) {
+  const double v = r.Number(token, what);
+  if (std::fabs(v) > limit.value) {
+    r.Fail(std::string(what) + " = " + ClipForMessage(token) + ": |value| must be ≤ " + limit.text);
+  }
+  return v;
+}
+
+double Epoch(const LineReader& r, std::string_view token, const char* what) {
+  const double v = r.Number(token, what);
+  if (v < kMinFieldYear || v > kMaxFieldYear) {
+    r.Fail(std::string(what) + " = " + ClipForMessage(token) + ": must be a decimal year within [1000, 3000]");
+  }
+  return v;
+}
+
 // Checks a row's (n, m) against the degree range; shared by both formats.
 void CheckDegreeOrder(const LineReader& r, int n, int m, int nmin, int nmax) {
   if (n < nmin || n > nmax) {
@@ -101,7 +132,9 @@ CoefficientModel ReadShc(std::istream& in, const std::string& path, const std::s
   const int ntimes = r.Integer((*header)[2], "ntimes");
   if (nmin != 1) r.Fail("nmin must be 1 for a main-field model, found " + Str(nmin));
   if (nmax < 1 || nmax > kMaxDegree) r.Fail("nmax = " + Str(nmax) + " outside 1.." + Str(kMaxDegree));
-  if (ntimes < 1) r.Fail("ntimes must be ≥ 1, found " + Str(ntimes));
+  if (ntimes < 1 || ntimes > kMaxEpochs) {
+    r.Fail("ntimes must be within [1, " + Str(kMaxEpochs) + "], found " + Str(ntimes));  // before any allocation
+  }
 
   auto epoch_row = r.NextRow(true);
   if (!epoch_row) r.Fail("truncated file: no line of epochs");
@@ -110,7 +143,7 @@ CoefficientModel ReadShc(std::istream& in, const std::string& path, const std::s
   }
   std::vector<double> epochs;
   for (auto token : *epoch_row) {
-    epochs.push_back(r.Number(token, "an epoch"));
+    epochs.push_back(Epoch(r, token, "an epoch"));
     if (epochs.size() > 1 && epochs.back() <= epochs[epochs.size() - 2]) r.Fail("epochs must increase strictly");
   }
 
@@ -149,7 +182,7 @@ CoefficientModel ReadShc(std::istream& in, const std::string& path, const std::s
     }
     seen[k] = 1;
     for (int j = 0; j < ntimes; ++j) {
-      const double v = r.Number((*row)[2 + j], "a coefficient");
+      const double v = Coefficient(r, (*row)[2 + j], "a coefficient", kCoefficientLimit);
       (is_h ? sets[j].h_nT : sets[j].g_nT)[k] = v;
     }
     pending_h = !is_h && m > 0 ? PendingH{n, m, r.line_number()} : PendingH{};
@@ -179,7 +212,7 @@ CoefficientModel ReadCof(std::istream& in, const std::string& path, const std::s
     r.Fail("header must be `epoch model-name release-date`, found " + Str(static_cast<int>(header->size())) +
            " fields");
   }
-  const double epoch = r.Number((*header)[0], "the epoch");
+  const double epoch = Epoch(r, (*header)[0], "the epoch");
 
   struct Row {
     int n, m;
@@ -196,8 +229,12 @@ CoefficientModel ReadCof(std::istream& in, const std::string& path, const std::s
     if (row->size() != 6) {
       r.Fail("expected 6 columns (n m g h gdot hdot), found " + Str(static_cast<int>(row->size())));
     }
-    Row x{r.Integer((*row)[0], "n"),         r.Integer((*row)[1], "m"),          r.Number((*row)[2], "g"),
-          r.Number((*row)[3], "h"),          r.Number((*row)[4], "gdot"),        r.Number((*row)[5], "hdot")};
+    Row x{r.Integer((*row)[0], "n"),
+          r.Integer((*row)[1], "m"),
+          Coefficient(r, (*row)[2], "g", kCoefficientLimit),
+          Coefficient(r, (*row)[3], "h", kCoefficientLimit),
+          Coefficient(r, (*row)[4], "gdot", kSecularVariationLimit),
+          Coefficient(r, (*row)[5], "hdot", kSecularVariationLimit)};
     CheckDegreeOrder(r, x.n, x.m, 1, kMaxDegree);
     for (std::size_t j = 0; j < rows.size(); ++j) {
       if (rows[j].n == x.n && rows[j].m == x.m) {
@@ -241,7 +278,7 @@ CoefficientModel ReadCoefficientFile(const std::string& path) {
   const std::string name = p.stem().string();
   if (ext == ".SHC") return ReadShc(in, path, name);
   if (ext == ".COF") return ReadCof(in, path, name);
-  throw InputError(path + ": unknown coefficient file type \"" + ext + "\" (expected .SHC or .COF)");
+  throw InputError(path + ": unknown coefficient file type " + QuoteForMessage(ext) + " (expected .SHC or .COF)");
 }
 
 }  // namespace magsim

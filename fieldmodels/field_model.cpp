@@ -34,7 +34,7 @@ FieldKind ParseFieldKind(const std::string& name, const std::string& what) {
   for (std::size_t i = 0; i < kKindNames.size(); ++i) {
     expected += (i == 0 ? "" : i + 1 == kKindNames.size() ? " or " : ", ") + std::string(kKindNames[i].second);
   }
-  throw InputError(what + " = \"" + name + "\": unknown field model kind (expected " + expected + ")");
+  throw InputError(what + " = " + QuoteForMessage(name) + ": unknown field model kind (expected " + expected + ")");
 }
 
 std::string FieldKindName(FieldKind kind) {

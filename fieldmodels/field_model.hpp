@@ -19,6 +19,21 @@
 
 namespace magsim {
 
+/// Where magsim evaluates a main-field model; `magsim field` rejects points outside. The models are
+/// fitted to data between the ground and low orbit (WMM is specified from −1 km to 850 km; MATLAB's
+/// wrldmagm warns outside that range). magsim flies orbits up to 40 000 km, so its range is wider but
+/// enforced: from 1000 km below the WGS-84 ellipsoid (still far outside the core, where the
+/// internal-source expansion of Eq. 12 holds) to 40 000 km above it (beyond, the magnetospheric
+/// fields the models omit dominate). Inside it every coefficient file accepted by the readers gives
+/// a finite field. Geocentric radii span the same shell around the reference sphere.
+inline constexpr double kMinFieldAltitude_km = -1000.0;   ///< above the WGS-84 ellipsoid [km]
+inline constexpr double kMaxFieldAltitude_km = 40000.0;   ///< [km]
+inline constexpr double kMinFieldRadius_km = 5371.2;      ///< geocentric: a_ref − 1000 km [km]
+inline constexpr double kMaxFieldRadius_km = 46378.137;   ///< geocentric: WGS-84 a + 40 000 km [km]
+/// Decimal years a model may be asked for at all (with --allow-outside-validity), [year].
+inline constexpr double kMinFieldYear = 1000.0;
+inline constexpr double kMaxFieldYear = 3000.0;
+
 enum class FieldKind { kReference, kCenteredDipole, kDipole, kQuadrupole, kOctupole, kSedecimupole, kDegree };
 
 /// Parses the names above ("reference", "centered_dipole", …, "degree"); throws InputError naming `what`.

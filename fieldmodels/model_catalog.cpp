@@ -57,7 +57,7 @@ std::string ResolveModelFile(const std::string& name_or_path, const std::string&
   std::error_code ec;
   if (LooksLikePath(name_or_path)) {
     if (fs::is_regular_file(name_or_path, ec)) return name_or_path;
-    throw InputError("model file \"" + name_or_path + "\" does not exist or is not a regular file");
+    throw InputError("model file " + QuoteForMessage(name_or_path) + " does not exist or is not a regular file");
   }
   std::string tried;
   for (const auto& dir : DataSearchPath(explicit_dir)) {
@@ -67,7 +67,7 @@ std::string ResolveModelFile(const std::string& name_or_path, const std::string&
       tried += "\n  " + (where / (name_or_path + ext)).string();
     }
   }
-  throw InputError("model \"" + name_or_path + "\": no coefficient file found; looked for" + tried +
+  throw InputError("model " + QuoteForMessage(name_or_path) + ": no coefficient file found; looked for" + tried +
                    "\n(set --data-dir or MAGSIM_DATA_DIR to the folder holding igrf/ and wmm/)");
 }
 

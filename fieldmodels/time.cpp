@@ -54,7 +54,7 @@ Civil CivilFromDays(std::int64_t days) {
 double UnixSeconds(UtcTime t) { return t.seconds_since_j2000 + kUnixSecondsAtJ2000; }
 
 [[noreturn]] void BadTime(std::string_view text, const std::string& what, const char* rule) {
-  throw InputError(what + " = \"" + std::string(text) + "\": " + rule);
+  throw InputError(what + " = " + QuoteForMessage(text) + ": " + rule);
 }
 
 // Reads exactly `width` decimal digits at `pos` (no sign: from_chars alone would accept "-1").

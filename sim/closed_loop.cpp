@@ -47,6 +47,15 @@ struct Loop {
   bool ever_unsettled{false};
 };
 
+// A loop whose numbers stop being finite stops there, before the non-finite values reach its log or
+// its metrics: what it wrote and summed so far stays finite, and its status says why it stopped.
+void StopNonFinite(Loop& L, double t_s, const std::string& what) {
+  L.alive = false;
+  L.metrics.status = "non_finite";
+  L.metrics.message = what + " became non-finite at t = " + std::to_string(t_s) +
+                      " s; the loop stopped there and its metrics cover the run up to that step";
+}
+
 struct CommandSchedule {
   const std::vector<AttitudeCommand>& commands;
   // Active command at step time t (the last entry whose time ≤ t; before the first, the first).
@@ -135,8 +144,8 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = c.step_s;
   const long long steps = c.StepCount();
-  const int control_ratio = c.StepsPerControlSample();
-  const int log_ratio = sink ? c.StepsPerLogSample() : 0;
+  const long long control_ratio = c.StepsPerControlSample();
+  const long long log_ratio = sink ? c.StepsPerLogSample() : 0;
 
   ClosedLoopSetup setup(c);
   const CircularOrbit& orbit = setup.orbit;
@@ -258,6 +267,10 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
         L.metrics.wheel_saturated_steps += out.wheel_saturated;
         L.metrics.near_singular_steps += L.near_singular;
       }
+      if (!L.T_c_B.allFinite() || !tau_B.allFinite() || !m_B.allFinite() || !std::isfinite(tau_w)) {
+        StopNonFinite(L, t, "the commanded torque or the actuator outputs");
+        continue;
+      }
       if (log_ratio > 0 && k % log_ratio == 0) {
         sink(li, {t, {attitude.x(), attitude.y(), attitude.z()}, L.body.w_BI_B_rad_s, L.T_c_B, tau_B, m_B, tau_w,
                   L.body.wheel_momentum_Nms, L.B_model_B, B_true_B});
@@ -266,20 +279,30 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
       if (has_residual) T_ext_B += residual_dipole_B.cross(B_true_B);
 
       LoopMetrics& M = L.metrics;
-      M.effort_commanded_Nms += L.T_c_B.cwiseAbs() * dt;
-      M.effort_applied_Nms += tau_B.cwiseAbs() * dt;
-      M.dipole_effort_Am2s += (std::fabs(m_B.x()) + std::fabs(m_B.z())) * dt;
-      M.dipole_energy_A2m4s += m_B.squaredNorm() * dt;
-      M.wheel_effort_Nms += std::fabs(tau_w) * dt;
+      // Sums formed first and committed only when finite (a huge finite dipole can overflow m·m).
+      const Eigen::Vector3d effort_commanded = M.effort_commanded_Nms + L.T_c_B.cwiseAbs() * dt;
+      const Eigen::Vector3d effort_applied = M.effort_applied_Nms + tau_B.cwiseAbs() * dt;
+      const double dipole_effort = M.dipole_effort_Am2s + (std::fabs(m_B.x()) + std::fabs(m_B.z())) * dt;
+      const double dipole_energy = M.dipole_energy_A2m4s + m_B.squaredNorm() * dt;
+      const double wheel_effort = M.wheel_effort_Nms + std::fabs(tau_w) * dt;
+      if (!effort_commanded.allFinite() || !effort_applied.allFinite() || !std::isfinite(dipole_effort) ||
+          !std::isfinite(dipole_energy) || !std::isfinite(wheel_effort)) {
+        StopNonFinite(L, t, "an effort integral");
+        continue;
+      }
+      M.effort_commanded_Nms = effort_commanded;
+      M.effort_applied_Nms = effort_applied;
+      M.dipole_effort_Am2s = dipole_effort;
+      M.dipole_energy_A2m4s = dipole_energy;
+      M.wheel_effort_Nms = wheel_effort;
       M.max_dipole_Am2 = std::max({M.max_dipole_Am2, std::fabs(m_B.x()), std::fabs(m_B.z())});
 
-      L.body = plant.Step(L.body, T_ext_B, tau_w, dt);
-      if (!L.body.w_BI_B_rad_s.allFinite() || !L.body.q_IB.coeffs().allFinite() ||
-          !std::isfinite(L.body.wheel_momentum_Nms)) {
-        L.alive = false;
-        M.status = "non_finite";
-        M.message = "state became non-finite at t = " + std::to_string(t + dt) + " s";
+      const RigidBodyState next = plant.Step(L.body, T_ext_B, tau_w, dt);
+      if (!next.w_BI_B_rad_s.allFinite() || !next.q_IB.coeffs().allFinite() || !std::isfinite(next.wheel_momentum_Nms)) {
+        StopNonFinite(L, t + dt, "the state");  // L.body keeps the last finite state
+        continue;
       }
+      L.body = next;
     }
   }
 

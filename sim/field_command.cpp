@@ -68,7 +68,7 @@ std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodet
       std::string header;
       for (std::size_t i = 0; i < cells.size(); ++i) header += (i ? "," : "") + cells[i];
       if (header != expected) {
-        fail("header \"" + header + "\" does not match the expected \"" + expected + "\" for --coords " +
+        fail("header " + QuoteForMessage(header) + " does not match the expected \"" + expected + "\" for --coords " +
              (geodetic ? "geodetic" : "geocentric"));
       }
       have_header = true;
@@ -80,17 +80,33 @@ std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodet
       const auto& c = cells[i];
       const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v[i]);
       if (c.empty() || ec != std::errc() || ptr != c.data() + c.size() || !std::isfinite(v[i])) {
-        fail(column_names[i] + " = \"" + c + "\": not a finite number");
+        fail(column_names[i] + " = " + QuoteForMessage(c) + ": not a finite number");
       }
     }
-    if (v[1] < -90.0 || v[1] > 90.0) fail("latitude_deg = " + cells[1] + ": must be within [-90, 90]");
-    if (geodetic && v[3] <= -6000.0) fail("altitude_km = " + cells[3] + ": must be above -6000 km");
-    if (!geodetic && v[3] <= 0.0) fail("radius_km = " + cells[3] + ": must be > 0");
+    const auto within = [&](int i, double lo, double hi, const std::string& unit) {
+      if (!(v[i] >= lo && v[i] <= hi)) {
+        fail(column_names[i] + " = " + ClipForMessage(cells[i]) + ": must be within [" + FormatDouble(lo) + ", " +
+             FormatDouble(hi) + "]" + unit);
+      }
+    };
+    within(0, kMinFieldYear, kMaxFieldYear, "");
+    within(1, -90.0, 90.0, "");
+    if (geodetic) within(3, kMinFieldAltitude_km, kMaxFieldAltitude_km, " km (height above the WGS-84 ellipsoid)");
+    if (!geodetic) within(3, kMinFieldRadius_km, kMaxFieldRadius_km, " km (distance from the Earth's centre)");
     rows.push_back({Trim(line), line_number, v[0], v[1], v[2], v[3]});
   }
   if (in.bad()) fail("read error");
   if (!have_header) throw InputError(name + ": empty input (expected the header line \"" + expected + "\")");
   return rows;
+}
+
+/// The model of `--model`, its errors (unknown name, missing or malformed file) naming the flag.
+std::shared_ptr<const CoefficientModel> LoadModelFlag(const std::string& model, const std::string& data_dir) {
+  try {
+    return LoadModel(model, data_dir);
+  } catch (const InputError& e) {
+    throw InputError("--model " + ClipForMessage(model) + ": " + e.what());
+  }
 }
 
 /// `--output`: "-" is standard output; a path is written atomically (nothing appears if `fill` throws).
@@ -121,7 +137,17 @@ void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::
     throw InputError("--kind reference: omit --kind to use the full reference model");
   }
   if (kind == FieldKind::kDegree && o.degree < 1) throw InputError("--degree " + std::to_string(o.degree) + ": must be ≥ 1");
-  GeomagneticField field(LoadModel(o.model, o.data_dir), kind, o.degree,
+  const std::shared_ptr<const CoefficientModel> model = LoadModelFlag(o.model, o.data_dir);
+  const std::string truncation_flag = kind == FieldKind::kDegree ? "--degree " + std::to_string(o.degree)
+                                                                  : "--kind " + ClipForMessage(o.kind);
+  const int degree = [&] {
+    try {
+      return TruncationDegree(kind, o.degree, model->max_degree());
+    } catch (const InputError& e) {
+      throw InputError(truncation_flag + ": " + e.what() + " (" + model->source_path() + ")");
+    }
+  }();
+  GeomagneticField field(model, kind, degree,
                          o.allow_outside_validity ? ValidityPolicy::kWarnAndExtrapolate : ValidityPolicy::kReject);
   const std::vector<Row> rows = ReadRows(in, input_name, geodetic);
   // A year outside the model's validity window is bad input too: reject it before any output.
@@ -153,17 +179,24 @@ void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::
     }
     const Eigen::Vector3d B_N = R_NE(lat, lon) * field.FieldEcef(r_E);
     const MagneticElements e = ElementsFromNed(B_N);
-    out << row.text;
-    for (double v : {B_N.x() * kNanoteslaPerTesla, B_N.y() * kNanoteslaPerTesla, B_N.z() * kNanoteslaPerTesla,
-                     e.horizontal_T * kNanoteslaPerTesla, e.total_T * kNanoteslaPerTesla,
-                     e.inclination_rad * kRadToDeg, e.declination_rad * kRadToDeg}) {
-      out << ',' << FormatDouble(v);
+    const double values[] = {B_N.x() * kNanoteslaPerTesla, B_N.y() * kNanoteslaPerTesla, B_N.z() * kNanoteslaPerTesla,
+                             e.horizontal_T * kNanoteslaPerTesla, e.total_T * kNanoteslaPerTesla,
+                             e.inclination_rad * kRadToDeg,       e.declination_rad * kRadToDeg};
+    // The ranges above and the readers' coefficient bounds make this unreachable; if it is reached
+    // anyway, no number is better than a nan in the output.
+    for (double v : values) {
+      if (!std::isfinite(v)) {
+        throw InputError(input_name + ":" + std::to_string(row.line) + ": the field is not finite at this point");
+      }
     }
+    out << row.text;
+    for (double v : values) out << ',' << FormatDouble(v);
     out << '\n';
   }
 }
 
 int RunRecommendDegree(const RecommendDegreeOptions& o, std::ostream& out) {
+  constexpr double kMaxRecommendSamples = 1e6;  // about 3 s of evaluations at all 13 degrees
   auto check = [](bool ok, const std::string& flag, double value, const std::string& rule) {
     if (!ok) throw InputError(flag + " " + FormatDouble(value) + ": " + rule);
   };
@@ -176,9 +209,16 @@ int RunRecommendDegree(const RecommendDegreeOptions& o, std::ostream& out) {
   check(o.orbits > 0.0 && o.orbits <= 1000.0, "--orbits", o.orbits, "must be within (0, 1000]");
   check(o.step_s > 0.0 && o.step_s <= 3600.0, "--step-s", o.step_s, "must be within (0, 3600]");
   const UtcTime epoch = ParseUtcIso8601(o.epoch, "--epoch");
-  const ModelSet models(LoadModel(o.model, o.data_dir), DecimalYear(epoch));
+  const ModelSet models(LoadModelFlag(o.model, o.data_dir), DecimalYear(epoch));
   const OrbitTrackSpec spec{o.altitude_km * 1000.0, o.inclination_deg * kDegToRad, o.raan_deg * kDegToRad, 0.0, epoch};
   const double period_s = OrbitPeriod_s(spec);
+  // Each sample is evaluated at every degree: bound the work and the track's memory before sampling.
+  const double samples = o.orbits * period_s / o.step_s;
+  if (!(samples <= kMaxRecommendSamples)) {
+    throw InputError("--step-s " + FormatDouble(o.step_s) + " with --orbits " + FormatDouble(o.orbits) + ": " +
+                     FormatDouble(std::ceil(samples)) + " samples along the orbit; at most 1e6 (raise --step-s or " +
+                     "lower --orbits)");
+  }
   const OrbitTrack track =
       SampleOrbitTrack(spec, UniformTimes(o.step_s, StepsToCover(o.orbits * period_s, o.step_s)));
   const int full = models.model().max_degree();
@@ -205,6 +245,9 @@ void AddFieldSubcommand(CLI::App& app) {
       "Input CSV (stdin by default) starts with the header\n"
       "  decimal_year,latitude_deg,longitude_deg,altitude_km   (--coords geodetic, WGS-84)\n"
       "  decimal_year,latitude_deg,longitude_deg,radius_km     (--coords geocentric)\n"
+      "Ranges: decimal_year in [1000, 3000] (and the model's validity window unless\n"
+      "--allow-outside-validity), latitude_deg in [-90, 90], altitude_km in [-1000, 40000],\n"
+      "radius_km in [5371.2, 46378.137]; other rows are refused (file:line, exit status 2).\n"
       "Output CSV repeats the input columns and adds north_nT,east_nT,down_nT,horizontal_nT,total_nT,\n"
       "inclination_deg,declination_deg in the NED frame of the input coordinates.\n"
       "Example:\n"
@@ -237,7 +280,9 @@ void AddFieldSubcommand(CLI::App& app) {
   cmd->add_option("--epoch", recommend->epoch, "--recommend-degree: UTC ISO-8601 start (2025-01-01T00:00:00Z)")
       ->needs(rec);
   cmd->add_option("--orbits", recommend->orbits, "--recommend-degree: orbits sampled (15, about one day)")->needs(rec);
-  cmd->add_option("--step-s", recommend->step_s, "--recommend-degree: sample step [s] (10)")->needs(rec);
+  cmd->add_option("--step-s", recommend->step_s,
+                  "--recommend-degree: sample step [s] (10; at most 1e6 samples over --orbits)")
+      ->needs(rec);
   cmd->callback([options, recommend, recommend_flag] {
     if (*recommend_flag) {
       recommend->model = options->model;

@@ -1,5 +1,8 @@
 // magsim: the command-line entry point. It only parses and dispatches; each subcommand lives in its
-// own file and registers itself here.
+// own file and registers itself here. Exit statuses: 0 success (and --help, --version); 2 bad input
+// (InputError or a CLI11 parse error: the message names the file:line:col, key or flag); 3 an
+// internal error (any other exception: a bug or an exhausted resource, never bad input);
+// 128 + signal (130 SIGINT, 143 SIGTERM) when interrupted.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -25,7 +28,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (or --help / --version) and returns its own code, which differs per
+    // kind of error (105 for a failed check, 106 for a bad conversion, …). A bad flag is an input
+    // error like any other: status 2.
+    const int cli11_status = app.exit(e);
+    return cli11_status == 0 ? 0 : 2;
   } catch (const magsim::Interrupted& e) {
     std::fprintf(stderr, "\nmagsim: %s\n", e.what());
     return 128 + magsim::InterruptSignal();

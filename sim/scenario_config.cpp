@@ -3,28 +3,41 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "dynamics/orbit.hpp"
+#include "dynamics/rigid_body.hpp"
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/model_catalog.hpp"
 #include "sim/yaml_reader.hpp"
 
 namespace magsim {
 namespace {
 
-// n = x / step as an exact integer, or -1 when x is not a whole multiple of step.
+// Most steps one count may hold: every integer up to 2^53 is a double, so n·step is then computed
+// from an exact n, and the count fits a long long with room to spare.
+constexpr double kMaxStepCount = 9007199254740992.0;  // 2^53
+
+// n = x / step as an exact integer, or -1 when x is not a whole multiple of step or n > 2^53. The
+// tolerance is a billionth of a step plus the rounding of x itself (a few ulps), never a fraction
+// of x: 2147483648.7 s is not 4294967297 steps of 0.5 s.
 long long Multiple(double x, double step) {
   const double n = std::round(x / step);
-  return std::fabs(n * step - x) <= 1e-9 * std::max(1.0, std::fabs(x)) ? static_cast<long long>(n) : -1;
+  if (!(n >= 0.0 && n <= kMaxStepCount)) return -1;
+  const double tolerance = 1e-9 * step + 4.0 * std::numeric_limits<double>::epsilon() * std::fabs(x);
+  return std::fabs(n * step - x) <= tolerance ? static_cast<long long>(n) : -1;
 }
 
 std::array<double, 3> Radians(const std::array<double, 3>& deg) {
   return {deg[0] * kDegToRad, deg[1] * kDegToRad, deg[2] * kDegToRad};
 }
 
-FieldSpec ReadFieldSpec(YamlReader r, bool allow_simplified) {
+// The model file is found and read here, not first when the run starts, so that an unknown name and
+// a degree above the file's maximum are reported at the key that asks for them.
+FieldSpec ReadFieldSpec(YamlReader r, bool allow_simplified, const std::string& data_dir) {
   FieldSpec f;
   f.model = r.String("model", f.model);
   std::vector<std::string> kinds = FieldKindNames();
@@ -34,18 +47,37 @@ FieldSpec ReadFieldSpec(YamlReader r, bool allow_simplified) {
   if (f.kind == "degree") r.Require(f.degree >= 1 && f.degree <= kMaxDegree, "degree",
                                   "must be between 1 and " + std::to_string(kMaxDegree));
   if (f.kind != "degree" && r.Has("degree")) r.Fail("degree", "only allowed with kind: degree");
+  if (f.kind != "simplified_dipole") {
+    std::shared_ptr<const CoefficientModel> model;
+    try {
+      model = LoadModel(f.model, data_dir);
+    } catch (const InputError& e) {
+      r.Fail("model", e.what());
+    }
+    const FieldKind kind = ParseFieldKind(f.kind, "kind");
+    if (kind != FieldKind::kReference) {
+      const int wanted = kind == FieldKind::kDegree ? f.degree : TruncationDegree(kind, 1, kMaxDegree);
+      r.Require(wanted <= model->max_degree(), kind == FieldKind::kDegree ? "degree" : "kind",
+                "needs degree " + std::to_string(wanted) + ", above the maximum degree " +
+                    std::to_string(model->max_degree()) + " of " + model->source_path());
+    }
+  }
   r.RejectUnknownKeys();
   return f;
 }
+
+// Gains above 10⁶ are no attitude controller; the bound also keeps P·D·N·Δangle (the derivative kick)
+// below 10¹⁹ N·m, so no command or effort integral can overflow to inf.
+constexpr double kMaxGain = 1e6;
 
 PdGains ReadGains(YamlReader r) {
   PdGains g;
   g.P = r.RequiredNumber("P");
   g.D_s = r.RequiredNumber("D_s");
   g.N_rad_s = r.Number("N_rad_s", 1.0);
-  r.Require(std::isfinite(g.P) && g.P >= 0.0, "P", "must be finite and ≥ 0");
-  r.Require(std::isfinite(g.D_s) && g.D_s >= 0.0, "D_s", "must be finite and ≥ 0");
-  r.Require(std::isfinite(g.N_rad_s) && g.N_rad_s > 0.0, "N_rad_s", "must be finite and > 0");
+  r.Require(g.P >= 0.0 && g.P <= kMaxGain, "P", "must be within [0, 1e6] N·m/rad");
+  r.Require(g.D_s >= 0.0 && g.D_s <= kMaxGain, "D_s", "must be within [0, 1e6] s");
+  r.Require(g.N_rad_s > 0.0 && g.N_rad_s <= kMaxGain, "N_rad_s", "must be within (0, 1e6] rad/s");
   r.RejectUnknownKeys();
   return g;
 }
@@ -60,7 +92,14 @@ void ReadOrbit(YamlReader r, OrbitConfig& o) {
     if (r.Has("inclination_deg")) {
       r.Fail("inclination_deg", "conflicts with sun_synchronous: true (set sun_synchronous: false to choose it)");
     }
-    o.inclination_rad = SunSynchronousInclination_rad(o.altitude_m);
+    // cos i = −(2π/year)/(1.5 n J2 (R/a)²) reaches −1 near 5980 km: above it J2 cannot turn the node
+    // once a year.
+    try {
+      o.inclination_rad = SunSynchronousInclination_rad(o.altitude_m);
+    } catch (const InputError&) {
+      r.Fail("altitude_km", "no sun-synchronous circular orbit exists at this altitude (the J2 node drift is too "
+                            "weak); lower it or set sun_synchronous: false");
+    }
   } else {
     const double inc = r.RequiredNumber("inclination_deg");
     r.Require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be within [0, 180]");
@@ -85,10 +124,18 @@ void ReadSpacecraft(YamlReader r, SpacecraftConfig& s) {
     }
   }
   s.inertia_scale = r.Number("inertia_scale", 1.0);
-  r.Require(std::isfinite(s.inertia_scale) && s.inertia_scale > 0.0, "inertia_scale", "must be finite and > 0");
+  r.Require(s.inertia_scale > 0.0 && s.inertia_scale <= 1e3, "inertia_scale", "must be within (0, 1000]");
+  try {  // the plant's own check (symmetric positive definite), reported at the key
+    RigidBodyPlant(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s.inertia_kgm2.data()) *
+                   s.inertia_scale);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    r.Fail("inertia_kgm2", what.substr(what.find(": ") + 2));
+  }
   s.initial_attitude_rad = Radians(r.Vector3("initial_attitude_deg", {0, 0, 0}));
   s.initial_rate_rad_s = Radians(r.Vector3("initial_rate_deg_s", {0, 0, 0}));
   s.initial_wheel_momentum_Nms = r.Number("initial_wheel_momentum_Nms", 0.0);
+  r.Require(std::isfinite(s.initial_wheel_momentum_Nms), "initial_wheel_momentum_Nms", "must be finite");
   r.RejectUnknownKeys();
 }
 
@@ -109,11 +156,11 @@ void ReadActuators(YamlReader r, ActuatorLimits& a) {
 }  // namespace
 
 long long ScenarioConfig::StepCount() const { return Multiple(duration_s, step_s); }
-int ScenarioConfig::StepsPerControlSample() const {
-  return static_cast<int>(Multiple(controller.control_period_s > 0 ? controller.control_period_s : step_s, step_s));
+long long ScenarioConfig::StepsPerControlSample() const {
+  return Multiple(controller.control_period_s > 0 ? controller.control_period_s : step_s, step_s);
 }
-int ScenarioConfig::StepsPerLogSample() const {
-  return log_interval_s > 0 ? static_cast<int>(Multiple(log_interval_s, step_s)) : 0;
+long long ScenarioConfig::StepsPerLogSample() const {
+  return log_interval_s > 0 ? Multiple(log_interval_s, step_s) : 0;
 }
 
 ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std::string>& set_flags) {
@@ -194,8 +241,8 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
 
   {
     YamlReader f = r.Section("field");
-    c.truth = ReadFieldSpec(f.Section("truth"), false);
-    c.data_dir = f.String("data_dir", "");
+    c.data_dir = f.String("data_dir", "");  // first: the models below are looked up with it
+    c.truth = ReadFieldSpec(f.Section("truth"), false, c.data_dir);
     c.allow_outside_validity = f.Bool("allow_outside_validity", false);
     f.RejectUnknownKeys();
   }
@@ -215,7 +262,7 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
         if (e.Has("model")) e.Fail("model", "an ideal loop applies T_c directly and uses no field model");
       } else {
         if (!e.Has("model")) e.Fail("model", "an allocation loop needs its on-board field model {model, kind}");
-        loop.model = ReadFieldSpec(e.Section("model"), true);
+        loop.model = ReadFieldSpec(e.Section("model"), true, c.data_dir);
       }
       e.RejectUnknownKeys();
       c.loops.push_back(loop);

@@ -97,10 +97,11 @@ struct ScenarioConfig {
   std::vector<LoopConfig> loops;
   MetricsConfig metrics;
 
-  /// Integration steps in the run and per control sample (exact integers, checked on load).
+  /// Integration steps in the run, per control sample and per log sample: exact 64-bit integers
+  /// (at most 2^53, checked on load; −1 for a value that is not a whole multiple of step_s).
   long long StepCount() const;
-  int StepsPerControlSample() const;
-  int StepsPerLogSample() const;
+  long long StepsPerControlSample() const;
+  long long StepsPerLogSample() const;
 };
 
 /// Loads and validates `path` with `--set` overrides applied first. Throws InputError.

@@ -1,6 +1,11 @@
 #include "yaml_reader.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 #include "fieldmodels/input_error.hpp"
@@ -10,7 +15,7 @@ namespace {
 
 std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(empty)";
-  if (node.IsScalar()) return node.Scalar();
+  if (node.IsScalar()) return ClipForMessage(node.Scalar());
   std::ostringstream out;
   out << YAML::Dump(node);
   std::string s = out.str();
@@ -37,43 +42,76 @@ bool DecodeDouble(const YAML::Node& n, double& v) { return n.IsScalar() && YAML:
 
 const char* const kMatrixRule = "must be 3 numbers (the diagonal) or 3 rows of 3 numbers";
 
+std::string LineColumn(const YAML::Mark& m) { return std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1); }
+
+void RejectDuplicateKeysAt(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) RejectDuplicateKeysAt(node[i], path + "[" + std::to_string(i) + "]", file);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> first;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    const auto [it, inserted] = first.emplace(key, kv.first.Mark());
+    if (!inserted) {
+      throw InputError(file + ":" + LineColumn(kv.first.Mark()) + ": " + key_path + ": duplicate key (first at line " +
+                       LineColumn(it->second) + "); give each key once");
+    }
+    RejectDuplicateKeysAt(kv.second, key_path, file);
+  }
+}
+
 }  // namespace
+
+std::string ReadConfigText(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read file");
+  return text.str();
+}
+
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) { RejectDuplicateKeysAt(node, "", file); }
 
 YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
                                  YamlSource& source) {
   source.file = path;
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open configuration file");
+    root = YAML::Load(ReadConfigText(path));
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
   }
+  RejectDuplicateKeys(root, path);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw InputError(path + ": the configuration must be a YAML map of sections");
   for (const std::string& flag : set_flags) {
     const auto eq = flag.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw InputError("--set " + flag + ": expected KEY=VALUE with a dotted key, e.g. orbit.altitude_km=600");
+      throw InputError("--set " + ClipForMessage(flag) + ": expected KEY=VALUE with a dotted key, e.g. orbit.altitude_km=600");
     }
     const std::string key = flag.substr(0, eq);
     YAML::Node value;
     try {
       value = YAML::Load(flag.substr(eq + 1));
     } catch (const YAML::Exception& e) {
-      throw InputError("--set " + flag + ": the value is not valid YAML: " + e.msg);
+      throw InputError("--set " + ClipForMessage(flag) + ": the value is not valid YAML: " + e.msg);
     }
     const auto parts = SplitDots(key);
     YAML::Node cur = root;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-      if (parts[i].empty()) throw InputError("--set " + flag + ": empty key component");
+      if (parts[i].empty()) throw InputError("--set " + ClipForMessage(flag) + ": empty key component");
       YAML::Node next = cur[parts[i]];
       if (!next.IsDefined() || next.IsNull()) {
         cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
       } else if (!next.IsMap()) {
-        throw InputError("--set " + flag + ": " + parts[i] + " is not a section");
+        throw InputError("--set " + ClipForMessage(flag) + ": " + ClipForMessage(parts[i]) + " is not a section");
       }
       cur.reset(cur[parts[i]]);  // rebind the handle (plain assignment would overwrite the node)
     }
@@ -96,7 +134,7 @@ std::string YamlReader::Location(const std::string& key, const YAML::Node& node)
   // An overridden key (or a section or list containing it) reports the flag.
   const std::string full = KeyPath(key);
   for (const auto& [k, flag] : source_->overrides) {
-    if (k == full || full.rfind(k + ".", 0) == 0 || full.rfind(k + "[", 0) == 0) return "--set " + flag;
+    if (k == full || full.rfind(k + ".", 0) == 0 || full.rfind(k + "[", 0) == 0) return "--set " + ClipForMessage(flag);
   }
   YAML::Mark mark = YAML::Mark::null_mark();
   if (node.IsDefined()) {
@@ -237,7 +275,7 @@ void YamlReader::RejectUnknownKeys() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
     if (!used_.count(key)) {
-      throw InputError(Location(key, kv.first) + ": " + KeyPath(key) + ": unknown key (check the spelling; the " +
+      throw InputError(Location(key, kv.first) + ": " + ClipForMessage(KeyPath(key)) + ": unknown key (check the spelling; the " +
                        "README lists every key)");
     }
   }

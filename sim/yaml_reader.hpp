@@ -21,8 +21,18 @@ struct YamlSource {
   std::map<std::string, std::string> overrides;  ///< dotted key → "KEY=VALUE" as given
 };
 
+/// The whole text of a configuration (or journal) file. Throws InputError naming `path` for a directory, a file
+/// that cannot be opened (with the system's reason) or a read error.
+std::string ReadConfigText(const std::string& path);
+
+/// Throws InputError "file:L:C: key.path: duplicate key (first at line L0:C0)" for the first map in
+/// `node` (depth first, in document order) that gives a key twice. yaml-cpp keeps both entries and
+/// its lookup returns the first, so a repeated key would otherwise be read silently wrong.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& file);
+
 /// Loads `path` and applies `--set` overrides (each "dotted.key=VALUE", VALUE parsed as YAML).
-/// Throws InputError for an unreadable file, a YAML syntax error (with line:column) or a bad override.
+/// Throws InputError for an unreadable file or a directory, a YAML syntax error (with line:column),
+/// a duplicate key or a bad override.
 YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
                                  YamlSource& source);
 

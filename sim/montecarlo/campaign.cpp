@@ -35,8 +35,9 @@ Shard ParseShard(const std::string& text) {
   };
   const std::string_view view(text);
   if (slash == std::string::npos || !parse(view.substr(0, slash), s.k) || !parse(view.substr(slash + 1), s.count) ||
-      s.count < 1 || s.k < 0 || s.k >= s.count) {
-    throw InputError("--shard " + text + ": expected K/N with 0 ≤ K < N (shard K of N; runs with index mod N = K)");
+      s.count < 1 || s.count > kMaxCampaignRuns || s.k < 0 || s.k >= s.count) {
+    throw InputError("--shard " + QuoteForMessage(text) + ": expected K/N with 0 ≤ K < N ≤ " +
+                     std::to_string(kMaxCampaignRuns) + " (shard K of N; runs with index mod N = K)");
   }
   return s;
 }
@@ -44,6 +45,12 @@ Shard ParseShard(const std::string& text) {
 CampaignSession::CampaignSession(const CampaignSpec& spec, const CampaignOptions& options)
     : spec_(spec), options_(options), header_(RunsCsvHeader(spec)),
       progress_("mc", "runs", 0, false) {
+  for (const long long index : options.log_runs) {
+    if (index < 0 || index >= spec.runs) {
+      throw InputError("--log-runs " + std::to_string(index) + ": not a run of this campaign (runs 0 to " +
+                       std::to_string(spec.runs - 1) + ")");
+    }
+  }
   const fs::path dir = PrepareDirectory(options.output_dir);
   journal_ = std::make_unique<Journal>((dir / "journal.txt").string(), spec.fingerprint, header_, options.resume);
   for (long long i = options.shard.k; i < spec.runs; i += options.shard.count) {

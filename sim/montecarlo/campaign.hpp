@@ -22,12 +22,15 @@ struct Shard {
 /// Parses "K/N" with 0 ≤ K < N. Throws InputError naming --shard.
 Shard ParseShard(const std::string& text);
 
+/// Most worker threads `--threads` may ask for (each holds a whole scenario; more only oversubscribe).
+inline constexpr int kMaxThreads = 1024;
+
 struct CampaignOptions {
   std::string output_dir;
   int threads{0};                 ///< 0 = all hardware threads
   Shard shard;
   bool resume{false};
-  std::set<long long> log_runs;   ///< runs that write per-loop logs to DIR/logs/run_<index>/
+  std::set<long long> log_runs;   ///< runs that write per-loop logs to DIR/logs/run_<index>/ (each < runs)
   bool progress{true};
 };
 
@@ -36,7 +39,8 @@ std::string ExecuteCampaignRun(const CampaignSpec& spec, const CampaignOptions& 
 
 class CampaignSession {
  public:
-  /// Creates the output directory and opens (or resumes) the journal. Throws InputError.
+  /// Creates the output directory and opens (or resumes) the journal. Throws InputError, before the
+  /// directory is created when a `log_runs` index is not a run of the campaign.
   CampaignSession(const CampaignSpec& spec, const CampaignOptions& options);
 
   /// Runs of this shard not yet in the journal, ascending.

@@ -28,14 +28,22 @@ constexpr const char* kFailureCriterion =
     "metrics.convergence_tolerance_deg; over the runs that simulated (status ok or non_finite); runs whose "
     "scenario threw (status error) are counted separately";
 
-// The parsed rows, addressed by column name.
+// The parsed rows, addressed by column name. The readers (journal, merge) have checked every row's
+// field count against the header with file:line messages; a row that still does not fit, or a column
+// the header lacks, is an error here rather than an out-of-range access.
 class Table {
  public:
   Table(const std::string& header, const std::map<long long, std::string>& rows) : names_(SplitCsvLine(header)) {
-    for (const auto& [index, row] : rows) rows_.push_back(SplitCsvLine(row));
+    for (const auto& [index, row] : rows) {
+      rows_.push_back(SplitCsvRow(row, names_.size(), "run " + std::to_string(index)));
+    }
   }
   bool HasColumn(const std::string& name) const { return Column(name) >= 0; }
-  const std::string& Get(std::size_t row, const std::string& name) const { return rows_[row][Column(name)]; }
+  const std::string& Get(std::size_t row, const std::string& name) const {
+    const int column = Column(name);
+    if (column < 0) throw InputError("runs.csv header has no column " + QuoteForMessage(name));
+    return rows_.at(row)[static_cast<std::size_t>(column)];
+  }
   std::size_t size() const { return rows_.size(); }
 
  private:
@@ -237,6 +245,10 @@ CampaignInfo ReadCampaignInfo(const std::string& directory) {
     info.base_path = c["base"].as<std::string>();
     info.fingerprint = c["fingerprint"].as<std::string>();
     info.runs = c["runs"].as<long long>();
+    if (info.runs < 1 || info.runs > kMaxCampaignRuns) {
+      throw InputError(path + ": campaign.runs = " + std::to_string(info.runs) + ": must be within [1, " +
+                       std::to_string(kMaxCampaignRuns) + "]");
+    }
     info.seed = c["seed"].as<std::uint64_t>();
     for (const auto& g : c["group_columns"]) info.group_columns.push_back(g.as<std::string>());
   } catch (const YAML::Exception& e) {

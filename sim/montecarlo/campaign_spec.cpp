@@ -11,6 +11,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/general_format.hpp"
 #include "sim/scenario_config.hpp"
+#include "sim/yaml_reader.hpp"
 
 namespace magsim::mc {
 namespace {
@@ -30,7 +31,7 @@ struct Where {
     return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
   }
   [[noreturn]] void Fail(const std::string& rule) const {
-    std::string value = node.IsScalar() ? node.Scalar() : node.IsDefined() && !node.IsNull() ? "(…)" : "(empty)";
+    std::string value = node.IsScalar() ? ClipForMessage(node.Scalar()) : node.IsDefined() && !node.IsNull() ? "(…)" : "(empty)";
     throw InputError(Location() + ": " + path + " = " + value + ": " + rule);
   }
   // Const lookups: yaml-cpp's non-const operator[] would insert the key, or give a node that throws.
@@ -220,7 +221,14 @@ std::string OverrideKey(const std::string& flag) { return flag.substr(0, flag.fi
 long long CampaignSpec::GridCells() const {
   long long cells = 1;
   for (const auto& d : dispersions) {
-    if (d.kind == DispersionKind::kGrid) cells *= static_cast<long long>(d.values.size());
+    if (d.kind != DispersionKind::kGrid) continue;
+    const auto size = static_cast<long long>(d.values.size());  // ≥ 1: the loader rejects an empty grid
+    if (cells > kMaxCampaignRuns / size) {  // cells · size > the limit, tested without forming the product
+      throw InputError(d.location + ": " + d.name + ": the full-factorial grid has more than " +
+                       std::to_string(kMaxCampaignRuns) + " cells (the product of the grid sizes up to this entry " +
+                       "exceeds the most runs a campaign may have)");
+    }
+    cells *= size;
   }
   return cells;
 }
@@ -233,13 +241,7 @@ std::vector<std::string> CampaignSpec::GroupColumns() const {
   return names;
 }
 
-std::string ReadFileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string ReadFileText(const std::string& path) { return ReadConfigText(path); }
 
 std::string HashHex(const std::string& text) {
   std::uint64_t h = 14695981039346656037ull;
@@ -262,6 +264,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
   }
+  RejectDuplicateKeys(root, path);
   const Where top{path, "", root, root.Mark()};
   top.RequireMap({"base", "runs", "seed", "set", "dispersions"});
   CampaignSpec spec;
@@ -271,13 +274,18 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   const fs::path base = top.Child("base").Text();
   spec.base_path = base.is_absolute() ? base.string() : (fs::path(path).parent_path() / base).lexically_normal().string();
 
+  const std::string runs_range = "[1, " + std::to_string(kMaxCampaignRuns) + "]";
   if (runs) {
-    if (*runs < 1) throw InputError("--runs " + std::to_string(*runs) + ": must be ≥ 1");
+    if (*runs < 1 || *runs > kMaxCampaignRuns) {
+      throw InputError("--runs " + std::to_string(*runs) + ": must be a whole number in " + runs_range);
+    }
     spec.runs = *runs;
   } else {
     if (!top.Has("runs")) top.Child("runs").Fail("is required (or give --runs)");
     const double n = top.Child("runs").Number();
-    if (n != std::floor(n) || n < 1 || n > 1e9) top.Child("runs").Fail("must be a whole number in [1, 1e9]");
+    if (n != std::floor(n) || n < 1 || n > static_cast<double>(kMaxCampaignRuns)) {
+      top.Child("runs").Fail("must be a whole number in " + runs_range);
+    }
     spec.runs = static_cast<long long>(n);
   }
   if (!top.Has("seed")) top.Child("seed").Fail("is required (the master seed; every run's seed derives from it)");
@@ -310,6 +318,8 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
     }
   }
 
+  spec.GridCells();  // throws when the grid's cell count is out of range, before any run is planned
+
   std::vector<std::vector<std::vector<std::string>>> probes;  // per dispersion, its probe overrides
   for (const auto& d : spec.dispersions) probes.push_back(Probes(d));
 
@@ -323,7 +333,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   }
   for (const auto& o : spec.fixed_overrides) {
     if (dispersed.contains(OverrideKey(o))) {
-      throw InputError("--set " + o + ": " + OverrideKey(o) + " is dispersed by " + path + "; remove one of them");
+      throw InputError("--set " + ClipForMessage(o) + ": " + ClipForMessage(OverrideKey(o)) + " is dispersed by " + path + "; remove one of them");
     }
   }
 

@@ -12,6 +12,11 @@
 
 namespace magsim::mc {
 
+/// Most runs a campaign may have (`runs`, `--runs`, the grid's cell count, `--shard` N). The journal
+/// and the result files hold every row in memory, about 0.5 kB each, so 10⁷ runs need about 5 GB;
+/// checking this before anything is allocated also keeps every count product far from overflow.
+inline constexpr long long kMaxCampaignRuns = 10'000'000;
+
 enum class DispersionKind { kUniform, kNormal, kChoice, kGrid, kDateUniform };
 
 /// One value of a `choice` or `grid`: a single override of the dispersion's key, or a group of
@@ -43,7 +48,8 @@ struct CampaignSpec {
   std::vector<std::string> loop_names;   ///< loops of the base scenario, in order (CSV columns)
   std::string fingerprint;               ///< hex hash of everything that determines the rows
 
-  /// Cells of the full-factorial grid (product of the grid sizes; 1 without grids).
+  /// Cells of the full-factorial grid (product of the grid sizes; 1 without grids). The product is
+  /// checked factor by factor: above kMaxCampaignRuns it throws InputError naming the grid entry.
   long long GridCells() const;
   /// Names of the choice/grid dispersions: summary.json breaks results down by their labels.
   std::vector<std::string> GroupColumns() const;
@@ -56,7 +62,8 @@ struct CampaignSpec {
 CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::string>& cli_overrides = {},
                               std::optional<long long> runs = std::nullopt);
 
-/// The whole file as bytes. Throws InputError when it cannot be opened.
+/// The whole file as bytes. Throws InputError naming the path for a directory or a file that cannot
+/// be opened or read.
 std::string ReadFileText(const std::string& path);
 
 /// 64-bit FNV-1a, as 16 hex digits (fingerprints and journal line checks; not cryptographic).

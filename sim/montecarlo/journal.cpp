@@ -38,6 +38,7 @@ Journal::Journal(std::string path, const std::string& fingerprint, const std::st
                      "it or choose another --output");
   }
   std::uintmax_t keep_bytes = 0;
+  const std::size_t header_columns = SplitCsvLine(header).size();
   if (exists) {
     const std::string text = ReadFileText(path_);
     std::size_t pos = 0;
@@ -68,6 +69,8 @@ Journal::Journal(std::string path, const std::string& fingerprint, const std::st
           ++discarded_;
           break;
         }
+        // A row whose hash is right but whose fields do not fit the header was written so, not torn.
+        SplitCsvRow(line.substr(0, tab), header_columns, where);
         rows_[index] = line.substr(0, tab);
       }
       pos = next;

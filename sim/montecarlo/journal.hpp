@@ -19,7 +19,8 @@ class Journal {
  public:
   /// Creates `path` (resume = false; an existing journal is an error, so no campaign is overwritten
   /// by accident) or reopens it (resume = true; an absent journal starts fresh). Throws InputError
-  /// when the journal belongs to another campaign or is damaged.
+  /// when the journal belongs to another campaign or is damaged (a bad line before the last one, or
+  /// any row whose field count differs from the header's: "file:line: expected N columns, found K").
   Journal(std::string path, const std::string& fingerprint, const std::string& header, bool resume);
   ~Journal();
   Journal(const Journal&) = delete;

@@ -30,12 +30,12 @@ void AddMonteCarloSubcommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("mc", "Monte Carlo campaign: a base scenario run many times with dispersed keys");
   cmd->add_option("config", o->config, "Campaign YAML, e.g. configs/mc_orbits.yaml");
-  cmd->add_option("--runs", o->runs, "Number of runs (replaces the file's `runs`)");
-  cmd->add_option("--threads", o->campaign.threads, "Worker threads (default: all cores; 1 per rank under MPI)");
+  CLI::Option* runs_flag = cmd->add_option("--runs", o->runs, "Number of runs, 1 to 10^7 (replaces the file's `runs`)");
+  cmd->add_option("--threads", o->campaign.threads, "Worker threads, 0 to 1024 (default 0: all cores; 1 per rank under MPI)");
   cmd->add_option("--shard", o->shard, "Run only shard K of N (0 ≤ K < N): runs with index mod N = K");
   cmd->add_flag("--resume", o->campaign.resume, "Continue the campaign journaled in --output");
   cmd->add_option("--set", o->sets, "Override a scenario key for every run: --set duration_s=600 (repeatable)");
-  cmd->add_option("--log-runs", o->log_runs, "Write per-loop logs for these run indices (comma separated)")
+  cmd->add_option("--log-runs", o->log_runs, "Write per-loop logs for these run indices (comma separated; each must be a run of the campaign)")
       ->delimiter(',');
   cmd->add_option("--output", o->campaign.output_dir, "Campaign output directory");
   cmd->add_flag("--quiet", o->quiet, "No progress display");
@@ -52,15 +52,19 @@ void AddMonteCarloSubcommand(CLI::App& app) {
     std::fprintf(stderr, "mc merge: wrote %s/runs.csv, summary.json, histogram.csv\n", o->merge_output.c_str());
   });
 
-  cmd->callback([o, merge] {
+  cmd->callback([o, merge, runs_flag] {
     if (merge->parsed()) return;
     if (o->config.empty()) throw InputError("mc: the campaign CONFIG.yaml is required");
     if (o->campaign.output_dir.empty()) throw InputError("mc: --output DIR is required");
-    if (o->campaign.threads < 0) throw InputError("--threads " + std::to_string(o->campaign.threads) + ": must be ≥ 0");
+    if (o->campaign.threads < 0 || o->campaign.threads > mc::kMaxThreads) {
+      throw InputError("--threads " + std::to_string(o->campaign.threads) + ": must be within [0, " +
+                       std::to_string(mc::kMaxThreads) + "] (0 = all cores)");
+    }
     o->campaign.shard = mc::ParseShard(o->shard);
     o->campaign.log_runs = {o->log_runs.begin(), o->log_runs.end()};
     o->campaign.progress = !o->quiet;
-    const std::optional<long long> runs = o->runs != 0 ? std::optional<long long>(o->runs) : std::nullopt;
+    // Given means given: `--runs 0` is refused by the loader, not taken for "use the file's runs".
+    const std::optional<long long> runs = runs_flag->count() > 0 ? std::optional<long long>(o->runs) : std::nullopt;
     InstallInterruptHandlers();  // Ctrl-C: no new run starts, the journal keeps the finished ones
 #ifdef MAGSIM_WITH_MPI
     if (mc::LaunchedUnderMpi()) {

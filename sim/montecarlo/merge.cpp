@@ -1,5 +1,6 @@
 #include "merge.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,6 +13,23 @@
 namespace magsim::mc {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The columns the result files address by name must exist before any row is read.
+void CheckHeader(const std::string& csv, const std::string& header, const std::vector<std::string>& groups) {
+  const std::vector<std::string> names = SplitCsvLine(header);
+  std::vector<std::string> needed = {"index", "seed", "status", "message"};
+  needed.insert(needed.end(), groups.begin(), groups.end());
+  for (const std::string& name : needed) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      throw InputError(csv + ":1: header has no column " + QuoteForMessage(name) +
+                       " (not the runs.csv of this campaign)");
+    }
+  }
+}
+
+}  // namespace
 
 void MergeCampaigns(const std::vector<std::string>& inputs, const std::string& output) {
   if (inputs.empty()) throw InputError("mc merge: give the shard directories to merge");
@@ -31,16 +49,22 @@ void MergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
     if (!in) throw InputError(csv + ": cannot open");
     std::string line;
     std::getline(in, line);
-    if (n == 0) header = line;
+    if (n == 0) {
+      header = line;
+      CheckHeader(csv, header, info.group_columns);
+    }
     if (line != header) throw InputError(csv + ":1: header differs from " + inputs[0] + "/runs.csv");
-    for (int line_no = 2; std::getline(in, line); ++line_no) {
+    const std::size_t columns = SplitCsvLine(header).size();
+    for (long long line_no = 2; std::getline(in, line); ++line_no) {
+      const std::string where = csv + ":" + std::to_string(line_no);
+      SplitCsvRow(line, columns, where);
       const long long index = RowIndex(line);
       if (index < 0 || index >= info.runs) {
-        throw InputError(csv + ":" + std::to_string(line_no) + ": not a run row of this campaign");
+        throw InputError(where + ": not a run row of this campaign");
       }
       const auto [it, inserted] = rows.emplace(index, line);
       if (!inserted && it->second != line) {
-        throw InputError(csv + ":" + std::to_string(line_no) + ": run " + std::to_string(index) +
+        throw InputError(where + ": run " + std::to_string(index) +
                          " differs from the same run in another input");
       }
     }

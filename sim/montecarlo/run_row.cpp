@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "fieldmodels/constants.hpp"
+#include "fieldmodels/input_error.hpp"
 #include "sim/general_format.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/montecarlo/sampling.hpp"
@@ -87,7 +88,10 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
     const Penalties p = ComputePenalties(summary);
     if (p.available) {
       std::size_t c = f.size() - 2 - std::size(kPenaltyColumns);
-      for (double v : {p.roll, p.yaw, p.roll_yaw, p.dipole_effort, p.dipole_energy}) f[c++] = FormatDouble(v);
+      // An igrf effort of 0 leaves a penalty undefined (NaN): its cell stays empty, as when unavailable.
+      for (double v : {p.roll, p.yaw, p.roll_yaw, p.dipole_effort, p.dipole_energy}) {
+        f[c++] = std::isfinite(v) ? FormatDouble(v) : "";
+      }
     }
   } catch (const std::exception& e) {
     status = "error";
@@ -117,6 +121,15 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
     } else {
       fields.back() += c;
     }
+  }
+  return fields;
+}
+
+std::vector<std::string> SplitCsvRow(const std::string& line, std::size_t columns, const std::string& where) {
+  std::vector<std::string> fields = SplitCsvLine(line);
+  if (fields.size() != columns) {
+    throw InputError(where + ": expected " + std::to_string(columns) + " columns, found " +
+                     std::to_string(fields.size()));
   }
   return fields;
 }

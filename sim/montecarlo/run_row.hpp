@@ -22,6 +22,11 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
 /// RFC 4180 splitting of one CSV line (quoted fields may hold commas and doubled quotes).
 std::vector<std::string> SplitCsvLine(const std::string& line);
 
+/// SplitCsvLine, then a check that the row has as many fields as the header (`columns`): the readers of
+/// runs.csv and the journal call it before any column is addressed. Throws InputError
+/// "<where>: expected N columns, found K" (`where` is "file:line").
+std::vector<std::string> SplitCsvRow(const std::string& line, std::size_t columns, const std::string& where);
+
 /// Run index of a row (its first field); -1 if it is not a number.
 long long RowIndex(const std::string& row);
 

@@ -64,7 +64,8 @@ TEST(FieldCli, BadRowNamesFileAndLine) {
                         Case{"2020.5,95,20,400", "latitude_deg = 95: must be within [-90, 90]"},
                         Case{"2020.5,10,20", "expected 4 comma-separated values, found 3"},
                         Case{"2020.5,10,20,nan", "altitude_km = \"nan\": not a finite number"},
-                        Case{"2020.5,10,20,-7000", "altitude_km = -7000: must be above -6000 km"}}) {
+                        Case{"2020.5,10,20,-7000",
+                             "altitude_km = -7000: must be within [-1000, 40000] km (height above the WGS-84 ellipsoid)"}}) {
     // Line 1 header, 2 good, 3 blank (skipped but counted), 4 the bad row, 5 good.
     const std::string csv = std::string(kGeodeticHeader) + "\n" + good + "\n" + c.bad_row + "\n" + good;
     const std::string in = dir.Write("bad.csv", csv);

@@ -84,7 +84,7 @@ TEST_F(ConfigFile, WrongTypeNamesLineKeyValueAndRule) {
 TEST_F(ConfigFile, NegativeGainIsRejectedWithItsPath) {
   const std::string msg = ErrorOf(Replace(kMinimal, "P: 0.001", "P: -1"));
   EXPECT_NE(msg.find(":8:"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("controller.roll.P = -1: must be finite and ≥ 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("controller.roll.P = -1: must be within [0, 1e6] N·m/rad"), std::string::npos) << msg;
 }
 
 TEST_F(ConfigFile, MissingRequiredKey) {
