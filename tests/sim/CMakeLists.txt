@@ -27,3 +27,6 @@ else()
 endif()
 magsim_add_test(output_directory_test output_directory_test.cpp LIBS magsim_sim)
 add_dependencies(output_directory_test magsim)  # the kill and signal cases run the built binary
+# issue 13 classes 1-6: hostile inputs give located messages and exit status 2 (runs the binary too)
+magsim_add_test(input_validation_test input_validation_test.cpp LIBS magsim_montecarlo)
+add_dependencies(input_validation_test magsim)
