@@ -27,14 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::string model_path = magsim_fuzz::WriteScratch("tiny.COF", magsim_fuzz::kWmm2015Degree2Cof);
   static const std::string base_path = magsim_fuzz::WriteScratch("base.yaml", BaseScenario(model_path));
   (void)base_path;
-  const std::vector<std::string> parts = magsim_fuzz::SplitSections(magsim_fuzz::Text(data, size), "#--set");
-  const std::string path = magsim_fuzz::WriteScratch("campaign.yaml", parts[0]);
-  std::vector<std::string> sets;
-  for (std::size_t i = 1; i < parts.size(); ++i) {
-    for (const std::string& flag : magsim_fuzz::Lines(parts[i])) sets.push_back(flag);
-  }
+  const magsim_fuzz::FileAndFlags input = magsim_fuzz::WriteFileAndFlags("campaign.yaml", data, size);
   try {
-    const magsim::mc::CampaignSpec spec = magsim::mc::LoadCampaignSpec(path, sets);
+    const magsim::mc::CampaignSpec spec = magsim::mc::LoadCampaignSpec(input.path, input.set_flags);
     MAGSIM_FUZZ_CHECK(spec.runs >= 1);
     MAGSIM_FUZZ_CHECK(spec.GridCells() >= 1);
   } catch (const magsim::InputError&) {

@@ -8,14 +8,9 @@
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::vector<std::string> parts = magsim_fuzz::SplitSections(magsim_fuzz::Text(data, size), "#--set");
-  const std::string path = magsim_fuzz::WriteScratch("scenario.yaml", parts[0]);
-  std::vector<std::string> sets;
-  for (std::size_t i = 1; i < parts.size(); ++i) {
-    for (const std::string& flag : magsim_fuzz::Lines(parts[i])) sets.push_back(flag);
-  }
+  const magsim_fuzz::FileAndFlags input = magsim_fuzz::WriteFileAndFlags("scenario.yaml", data, size);
   try {
-    const magsim::ScenarioConfig c = magsim::LoadScenarioConfig(path, sets);
+    const magsim::ScenarioConfig c = magsim::LoadScenarioConfig(input.path, input.set_flags);
     MAGSIM_FUZZ_CHECK(std::isfinite(c.step_s) && c.step_s > 0);
     MAGSIM_FUZZ_CHECK(std::isfinite(c.duration_s) && c.duration_s > 0);
     MAGSIM_FUZZ_CHECK(c.StepCount() >= 1);

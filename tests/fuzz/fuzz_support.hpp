@@ -80,4 +80,19 @@ inline std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
+/// The input format of the loader targets: a YAML file, optionally followed by a line `#--set` and
+/// one KEY=VALUE flag per line. Writes the file as `name` and returns its path and the flags.
+struct FileAndFlags {
+  std::string path;
+  std::vector<std::string> set_flags;
+};
+inline FileAndFlags WriteFileAndFlags(const std::string& name, const std::uint8_t* data, std::size_t size) {
+  const std::vector<std::string> parts = SplitSections(Text(data, size), "#--set");
+  FileAndFlags r{WriteScratch(name, parts[0]), {}};
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    for (const std::string& flag : Lines(parts[i])) r.set_flags.push_back(flag);
+  }
+  return r;
+}
+
 }  // namespace magsim_fuzz
