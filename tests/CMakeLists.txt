@@ -27,3 +27,6 @@ add_test(NAME data_checksums COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/data_checksums_
 # `cmake --install` into a temporary prefix, moved, run from outside the repository.
 add_test(NAME install_relocatable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
          $<TARGET_FILE:magsim> ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+if(MAGSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
