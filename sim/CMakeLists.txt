@@ -14,6 +14,8 @@ add_library(magsim_sim
   thread_placement.cpp
   progress.cpp
   interrupt.cpp
+  signal_cleanup.cpp
+  output_directory.cpp
   run_command.cpp
   orbit_command.cpp
 )
