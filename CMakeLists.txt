@@ -43,6 +43,7 @@ set(MAGSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(fieldmodels)
 add_subdirectory(dynamics)
+add_subdirectory(sensors)
 add_subdirectory(control)
 add_subdirectory(sim)
 

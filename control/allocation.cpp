@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>  // cross()
 
 namespace magsim {
 AllocationResult AllocateEq24(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B, double singular_fraction) {
@@ -48,6 +49,24 @@ AllocationResult AllocateLeastSquares(const Eigen::Vector3d& T_c, const Eigen::V
   const Eigen::Vector3d u_scaled = normal.ldlt().solve(A.transpose() * T_c);
   out.m_B_Am2 = Eigen::Vector3d(u_scaled(0) / B_norm, 0.0, u_scaled(1) / B_norm);
   out.tau_wheel_Nm = u_scaled(2);
+  return out;
+}
+
+AllocationResult AllocateCrossProduct(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B,
+                                      const std::array<bool, 3>& rod_axes) {
+  AllocationResult out;
+  const double B_norm2 = B.squaredNorm();
+  if (!(B_norm2 > 0.0)) {
+    out.tau_wheel_Nm = T_c.y();
+    out.near_singular = true;
+    return out;
+  }
+  Eigen::Vector3d m = B.cross(T_c) / B_norm2;
+  for (int i = 0; i < 3; ++i) {
+    if (!rod_axes[static_cast<std::size_t>(i)]) m[i] = 0.0;
+  }
+  out.m_B_Am2 = m;
+  out.tau_wheel_Nm = T_c.y() - m.cross(B).y();
   return out;
 }
 

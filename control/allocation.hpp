@@ -1,10 +1,12 @@
 #pragma once
-/// Control allocation for rods on x_B, z_B and a wheel on y_B: find m_B = (m_x, 0, m_z) and τ_w with
+/// Control allocation for rods on x_B, z_B (cross_product: any of x, y, z) and a wheel on y_B: find m_B = (m_x, 0, m_z) and τ_w with
 ///   m_B × B_B + τ_w ŷ = T_c_B,   i.e.   A u = T_c with u = (m_x, m_z, τ_w),
 ///   A = [[0, −B_y, 0], [−B_z, B_x, 1], [B_y, 0, 0]].
 /// B_B is the MODEL field in body axes (what the on-board computer believes). Saturation is not done
 /// here (dynamics/actuators.hpp ApplyActuators does it). Pure functions, never throw, never NaN/inf
 /// for finite inputs.
+#include <array>
+
 #include <Eigen/Core>
 
 namespace magsim {
@@ -36,5 +38,14 @@ AllocationResult AllocateEq24(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vect
 /// Precondition: regularization > 0 (≥ 0 works except exactly at B_y = 0, where A is rank 1).
 AllocationResult AllocateLeastSquares(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
                                       double regularization = 1e-6);
+
+/// The classic magnetic-only law (as in 42's and most CubeSat ADCS): m = B × T_c / |B|², which makes
+/// m × B = T_c − (T_c·b̂) b̂, the part of T_c perpendicular to B (the rods cannot make the rest).
+/// rod_axes says which body axes carry a rod; the dipole on an axis without a rod is set to 0 (with a
+/// rod missing the torque is then no longer the perpendicular part). The wheel on y_B closes the y
+/// component exactly: τ_w = T_c,y − (m × B)_y. |B| = 0 returns m = 0, τ_w = T_c,y and near_singular;
+/// otherwise near_singular is never set. Never throws, never NaN/inf for finite inputs.
+AllocationResult AllocateCrossProduct(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
+                                      const std::array<bool, 3>& rod_axes = {true, true, true});
 
 }  // namespace magsim

@@ -5,6 +5,7 @@ add_library(magsim_dynamics
   rigid_body.cpp
   gravity_gradient.cpp
   actuators.cpp
+  actuator_stage.cpp
 )
 target_include_directories(magsim_dynamics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(magsim_dynamics PUBLIC Eigen3::Eigen Boost::boost magsim_fieldmodels)

@@ -11,23 +11,48 @@
 namespace magsim {
 
 void CheckActuatorLimits(const ActuatorLimits& l) {
-  const auto check = [](double value, const char* name) {
-    if (!(value > 0.0)) throw InputError(std::string("actuators.") + name + " = " + std::to_string(value) + ": must be > 0");
+  const auto fail = [](const std::string& name, double value, const char* rule) {
+    throw InputError("actuators." + name + " = " + std::to_string(value) + ": " + rule);
   };
-  check(l.max_rod_dipole_Am2, "max_rod_dipole_Am2");
-  check(l.max_wheel_torque_Nm, "max_wheel_torque_Nm");
-  check(l.max_wheel_momentum_Nms, "max_wheel_momentum_Nms");
+  for (int i = 0; i < 3; ++i) {
+    const double m = l.max_rod_dipole_Am2[static_cast<std::size_t>(i)];
+    if (!(m > 0.0)) fail("rods.max_dipole_Am2[" + std::to_string(i) + "]", m, "must be > 0");
+  }
+  if (!(l.max_wheel_torque_Nm > 0.0)) fail("wheel.max_torque_Nm", l.max_wheel_torque_Nm, "must be > 0");
+  if (!(l.max_wheel_momentum_Nms > 0.0)) fail("wheel.max_momentum_Nms", l.max_wheel_momentum_Nms, "must be > 0");
+  if (!(l.rod_resolution_Am2 >= 0.0) || !std::isfinite(l.rod_resolution_Am2)) {
+    fail("rods.resolution_Am2", l.rod_resolution_Am2, "must be finite and ≥ 0");
+  }
+  if (!(l.rod_duty_cycle > 0.0 && l.rod_duty_cycle <= 1.0)) fail("rods.duty_cycle", l.rod_duty_cycle, "must be in (0, 1]");
+  if (!l.rod_axes[0] && !l.rod_axes[1] && !l.rod_axes[2]) fail("rods.axes", 0, "needs at least one rod");
 }
 
 ActuatorOutput ApplyActuators(const Eigen::Vector3d& m_cmd_B_Am2, double tau_wheel_cmd_Nm, double wheel_momentum_Nms,
-                              const Eigen::Vector3d& B_true_B_T, const ActuatorLimits& limits) {
+                              const Eigen::Vector3d& B_true_B_T, const ActuatorLimits& limits, double rod_on_fraction) {
   ActuatorOutput out;
 
-  // Rods: one common scale keeps the (m_x, m_z) direction.
-  const double worst_ratio = std::max(std::fabs(m_cmd_B_Am2.x()), std::fabs(m_cmd_B_Am2.z())) / limits.max_rod_dipole_Am2;
+  // Rods: one common scale keeps the direction. Dividing each |m_i| by its own limit gives the same
+  // double as max|m_i| / limit when the limits are equal (rounding is monotonic).
+  double worst_ratio = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (limits.rod_axes[static_cast<std::size_t>(i)]) {
+      worst_ratio = std::max(worst_ratio, std::fabs(m_cmd_B_Am2[i]) / limits.max_rod_dipole_Am2[static_cast<std::size_t>(i)]);
+    }
+  }
   out.rod_saturated = worst_ratio > 1.0;
   const double rod_scale = out.rod_saturated ? 1.0 / worst_ratio : 1.0;
-  out.m_B_Am2 = Eigen::Vector3d(m_cmd_B_Am2.x() * rod_scale, 0.0, m_cmd_B_Am2.z() * rod_scale);
+  for (int i = 0; i < 3; ++i) {
+    const auto a = static_cast<std::size_t>(i);
+    double m = limits.rod_axes[a] ? m_cmd_B_Am2[i] * rod_scale : 0.0;
+    if (limits.rod_resolution_Am2 > 0.0 && limits.rod_axes[a]) {
+      const double q = limits.rod_resolution_Am2;
+      m = std::round(m / q) * q;
+      if (std::fabs(m) > limits.max_rod_dipole_Am2[a]) m -= std::copysign(q, m);  // rounding never exceeds the limit
+    }
+    out.m_B_Am2[i] = m;
+  }
+  out.rod_on_fraction = rod_on_fraction;
+  if (rod_on_fraction != 1.0) out.m_B_Am2 *= rod_on_fraction;
 
   // Wheel torque limit, then momentum limit (ḣ_w = −τ_w: τ_w < 0 raises h_w).
   double tau_w = std::clamp(tau_wheel_cmd_Nm, -limits.max_wheel_torque_Nm, limits.max_wheel_torque_Nm);

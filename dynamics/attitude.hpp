@@ -7,7 +7,17 @@
 /// The same functions serve any pair of frames (e.g. B relative to I in single-axis tests).
 #include <Eigen/Core>
 
+#include "fieldmodels/constants.hpp"
+
 namespace magsim {
+
+/// A difference of two angles in (−2π, 2π) brought back into (−π, π]; cheaper than std::remainder,
+/// which showed up at 9 % of a closed-loop run's profile. Precondition: |a| < 3π.
+inline double WrapPi(double a) {
+  if (a > kPi) return a - 2.0 * kPi;
+  if (a <= -kPi) return a + 2.0 * kPi;
+  return a;
+}
 
 struct EulerAngles321 {
   double roll_rad{0.0};   ///< φ, third rotation, about the twice-rotated x axis [rad]

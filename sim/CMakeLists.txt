@@ -5,6 +5,9 @@ add_library(magsim_sim
   field_command.cpp
   scenario_config.cpp
   field_source.cpp
+  loop_environment.cpp
+  loop_metrics.cpp
+  loop_stages.cpp
   closed_loop.cpp
   general_format.cpp
   run_outputs.cpp
@@ -15,7 +18,7 @@ add_library(magsim_sim
   run_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control CLI11::CLI11 yaml-cpp)
+target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control magsim_sensors CLI11::CLI11 yaml-cpp)
 
 add_executable(magsim main.cpp)
 target_link_libraries(magsim PRIVATE magsim_sim)

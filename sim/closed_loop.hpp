@@ -1,14 +1,14 @@
 #pragma once
-/// The closed-loop simulation of paper Section 4.5: K loops (ideal, dipole, igrf, … as configured)
-/// flying the same orbit, epoch, command schedule and controller. Per integration step the orbit,
-/// Earth rotation and the TRUE field are computed once and shared; each loop then
-///   1. measures its 3-2-1 angles of B relative to O (perfect attitude knowledge),
-///   2. at control samples: runs the filtered PD law, and (allocation loops) computes rod dipoles and
-///      wheel torque from ITS field model in body axes (Eq. 24 or least squares), held until the next
+/// The closed-loop simulation of paper Section 4.5: K loops (ideal, dipole, igrf, mag, … as configured)
+/// flying the same orbit, epoch, command schedule and controller. Per integration step the
+/// environment (orbit, Earth rotation, TRUE field; sim/loop_environment.hpp) is computed once and
+/// shared; each loop then runs its stages (sim/loop_stages.hpp):
+///   1. at control samples: sensing (what its flight software knows), control law, allocation with
+///      ITS field (model rotated with the estimated attitude, or magnetometer), held until the next
 ///      sample (zero-order hold),
-///   3. applies them through the actuator limits against the true field (m × B_true + τ_w ŷ),
-///   4. adds disturbances and advances its rigid body one RK4 step,
-///   5. accumulates its effort integrals (rectangle rule: inputs are constant over a step).
+///   2. actuators against the true field (m × B_true + τ_w ŷ, limits, duty cycle),
+///   3. disturbances and one RK4 step of its rigid body,
+///   4. metrics from the truth (rectangle rule: inputs are constant over a step).
 #include <array>
 #include <functional>
 #include <string>
@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "sim/loop_metrics.hpp"
 #include "sim/scenario_config.hpp"
 
 namespace magsim {
@@ -32,28 +33,6 @@ struct LoopSample {
   double wheel_momentum_Nms;
   Eigen::Vector3d B_model_B_T;           ///< the loop's model field in body axes (ideal: NaN)
   Eigen::Vector3d B_true_B_T;
-};
-
-struct LoopMetrics {
-  std::string name;
-  std::string model_label;               ///< "ideal" or the model used by the allocation
-  std::string model_file;
-  std::string status{"ok"};              ///< ok | non_finite
-  std::string message;
-  std::array<double, 3> final_attitude_rad{0, 0, 0};
-  std::array<double, 3> final_error_rad{0, 0, 0};  ///< final command − final attitude
-  Eigen::Vector3d effort_commanded_Nms{Eigen::Vector3d::Zero()};  ///< ∫|T_c,i| dt
-  Eigen::Vector3d effort_applied_Nms{Eigen::Vector3d::Zero()};    ///< ∫|τ_B,i| dt
-  double dipole_effort_Am2s{0.0};        ///< ∫(|m_x| + |m_z|) dt
-  double dipole_energy_A2m4s{0.0};       ///< ∫ m·m dt
-  double wheel_effort_Nms{0.0};          ///< ∫|τ_w| dt
-  double max_dipole_Am2{0.0};            ///< max over the run of max(|m_x|, |m_z|)
-  double final_wheel_momentum_Nms{0.0};
-  long long rod_saturated_steps{0};
-  long long wheel_saturated_steps{0};
-  long long near_singular_steps{0};
-  double settling_time_s{0.0};           ///< after it, max|error| ≤ settling band; NaN if never settled
-  bool converged{false};                 ///< max|final error| ≤ convergence tolerance
 };
 
 struct RunSummary {

@@ -183,7 +183,7 @@ void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string
   }
   j.EndArray();
   j.BeginObject("actuators");
-  j.Number("rods_max_dipole_Am2", c.actuators.max_rod_dipole_Am2);
+  j.Number("rods_max_dipole_Am2", c.actuators.max_rod_dipole_Am2[0]);
   j.Number("wheel_max_torque_Nm", c.actuators.max_wheel_torque_Nm);
   j.Number("wheel_max_momentum_Nms", c.actuators.max_wheel_momentum_Nms);
   j.String("note", "null means unlimited");

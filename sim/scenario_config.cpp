@@ -94,8 +94,9 @@ void ReadSpacecraft(YamlReader r, SpacecraftConfig& s) {
 
 void ReadActuators(YamlReader r, ActuatorLimits& a) {
   YamlReader rods = r.Section("rods");
-  a.max_rod_dipole_Am2 = rods.Number("max_dipole_Am2", kUnlimited);
-  rods.Require(a.max_rod_dipole_Am2 > 0.0, "max_dipole_Am2", "must be > 0 (.inf for no limit)");
+  const double max_dipole = rods.Number("max_dipole_Am2", kUnlimited);
+  rods.Require(max_dipole > 0.0, "max_dipole_Am2", "must be > 0 (.inf for no limit)");
+  a.max_rod_dipole_Am2 = {max_dipole, max_dipole, max_dipole};
   rods.RejectUnknownKeys();
   YamlReader wheel = r.Section("wheel");
   a.max_wheel_torque_Nm = wheel.Number("max_torque_Nm", kUnlimited);

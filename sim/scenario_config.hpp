@@ -7,12 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "control/allocation.hpp"
+#include <cstdint>
+
+#include "control/allocator.hpp"
 #include "control/pd_controller.hpp"
 #include "dynamics/actuators.hpp"
 #include "dynamics/orbit.hpp"
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/time.hpp"
+#include "sensors/loop_sensors.hpp"
 
 namespace magsim {
 
@@ -45,12 +48,6 @@ struct AttitudeCommand {               // one entry of `commands`
   std::array<double, 3> angles_rad{0, 0, 0};  ///< roll, pitch, yaw of B relative to O [rad]
 };
 
-struct AllocationConfig {              // section `allocation`
-  std::string method{"eq24"};          ///< eq24 | least_squares
-  double singular_fraction{kDefaultSingularFraction};      ///< eq24: |B_y| below this fraction of |B| is near-singular [-]
-  double regularization{1e-6};         ///< least_squares: λ = regularization·|B|² [-]
-};
-
 struct DisturbanceConfig {             // section `disturbances`
   bool gravity_gradient{false};
   std::array<double, 3> residual_dipole_Am2{0, 0, 0};  ///< body-fixed residual dipole [A·m²]
@@ -69,6 +66,7 @@ struct LoopConfig {                    // one entry of `loops`
   std::string name;
   bool ideal{false};                   ///< actuation: ideal (T_c applied directly) or allocation
   FieldSpec model;                     ///< the on-board model used by the allocation
+  bool field_from_magnetometer{false}; ///< `field: magnetometer`: allocate with the reading, not the model
 };
 
 struct MetricsConfig {                 // section `metrics`
@@ -88,14 +86,17 @@ struct ScenarioConfig {
   SpacecraftConfig spacecraft;
   ControllerConfig controller;
   std::vector<AttitudeCommand> commands;
-  ActuatorLimits actuators;            ///< section `actuators` (rods.max_dipole_Am2, wheel.*)
-  AllocationConfig allocation;
+  ActuatorLimits actuators;            ///< section `actuators` (rods.*, wheel.*)
+  AllocationConfig allocation;         ///< section `allocation` (control/allocator.hpp)
+  SensorsConfig sensors;               ///< section `sensors` (sensors/loop_sensors.hpp)
+  std::uint64_t seed{0};               ///< `seed`: run seed of every noise stream
   DisturbanceConfig disturbances;
   FieldSpec truth;                     ///< field.truth: the "real" field of the simulation
   std::string data_dir;                ///< field.data_dir
   bool allow_outside_validity{false};  ///< field.allow_outside_validity
   std::vector<LoopConfig> loops;
   MetricsConfig metrics;
+  std::string penalty_reference{"igrf"};  ///< penalty.reference: the loop the others are compared with
 
   /// Integration steps in the run and per control sample (exact integers, checked on load).
   long long StepCount() const;

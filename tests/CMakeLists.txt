@@ -14,5 +14,6 @@ endfunction()
 
 add_subdirectory(fieldmodels)
 add_subdirectory(dynamics)
+add_subdirectory(sensors)
 add_subdirectory(control)
 add_subdirectory(sim)

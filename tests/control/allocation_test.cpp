@@ -154,7 +154,7 @@ TEST(control_allocation, SingularFieldsGiveFiniteOutputs) {
 
 TEST(control_allocation, SaturatedAllocationNeverExceedsLimitsAndKeepsDirection) {
   ActuatorLimits limits;
-  limits.max_rod_dipole_Am2 = 10.0;
+  limits.max_rod_dipole_Am2 = {10.0, 10.0, 10.0};
   limits.max_wheel_torque_Nm = 5e-4;
   limits.max_wheel_momentum_Nms = 0.5;
   CaseGenerator gen(4);
@@ -165,7 +165,7 @@ TEST(control_allocation, SaturatedAllocationNeverExceedsLimitsAndKeepsDirection)
     const RandomCase c = gen.Next();
     const AllocationResult r = AllocateEq24(c.T_c_B_Nm, c.B_B_T);
     const ActuatorOutput out = ApplyActuators(r.m_B_Am2, r.tau_wheel_Nm, momentum(rng), c.B_B_T, limits);
-    const double cap = limits.max_rod_dipole_Am2 * (1.0 + 4.0 * kEps64);  // one rounding of the scale
+    const double cap = limits.max_rod_dipole_Am2[0] * (1.0 + 4.0 * kEps64);  // one rounding of the scale
     ASSERT_LE(std::fabs(out.m_B_Am2.x()), cap);
     ASSERT_LE(std::fabs(out.m_B_Am2.z()), cap);
     ASSERT_LE(std::fabs(out.tau_wheel_Nm), limits.max_wheel_torque_Nm);

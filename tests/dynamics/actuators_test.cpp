@@ -33,26 +33,27 @@ TEST(dynamics_actuators, RodSaturationKeepsDirectionAndNeverExceedsLimit) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> dipole(-100.0, 100.0), field(-5e-5, 5e-5);
   ActuatorLimits limits;
-  limits.max_rod_dipole_Am2 = 30.0;
+  limits.max_rod_dipole_Am2 = {30.0, 30.0, 30.0};
+  const double max_rod = 30.0;
   int saturated = 0;
   for (int i = 0; i < kTrials; ++i) {
     const Eigen::Vector3d m_cmd(dipole(rng), dipole(rng), dipole(rng));
     const Eigen::Vector3d B(field(rng), field(rng), field(rng));
     const ActuatorOutput out = ApplyActuators(m_cmd, 0.0, 0.0, B, limits);
-    const double cap = limits.max_rod_dipole_Am2 * (1.0 + kTolLimitRelative);
+    const double cap = max_rod * (1.0 + kTolLimitRelative);
     ASSERT_LE(std::fabs(out.m_B_Am2.x()), cap);
     ASSERT_LE(std::fabs(out.m_B_Am2.z()), cap);
     ASSERT_EQ(out.m_B_Am2.y(), 0.0);
     // Same direction in the (x, z) plane: 2-D cross product 0, dot product positive.
     const double cross = m_cmd.x() * out.m_B_Am2.z() - m_cmd.z() * out.m_B_Am2.x();
-    ASSERT_NEAR(cross, 0.0, 1e-12 * std::hypot(m_cmd.x(), m_cmd.z()) * limits.max_rod_dipole_Am2);
+    ASSERT_NEAR(cross, 0.0, 1e-12 * std::hypot(m_cmd.x(), m_cmd.z()) * max_rod);
     ASSERT_GT(m_cmd.x() * out.m_B_Am2.x() + m_cmd.z() * out.m_B_Am2.z(), 0.0);
-    const bool over = std::max(std::fabs(m_cmd.x()), std::fabs(m_cmd.z())) > limits.max_rod_dipole_Am2;
+    const bool over = std::max(std::fabs(m_cmd.x()), std::fabs(m_cmd.z())) > max_rod;
     ASSERT_EQ(out.rod_saturated, over);
     if (over) {
       ++saturated;
       // The worst axis sits exactly at the limit.
-      ASSERT_NEAR(std::max(std::fabs(out.m_B_Am2.x()), std::fabs(out.m_B_Am2.z())), limits.max_rod_dipole_Am2, 1e-13);
+      ASSERT_NEAR(std::max(std::fabs(out.m_B_Am2.x()), std::fabs(out.m_B_Am2.z())), max_rod, 1e-13);
     } else {
       ASSERT_EQ(out.m_B_Am2.x(), m_cmd.x());
       ASSERT_EQ(out.m_B_Am2.z(), m_cmd.z());
@@ -110,9 +111,18 @@ TEST(dynamics_actuators, WheelMomentumLimitBlocksOnlyTheOutwardDirection) {
 
 TEST(dynamics_actuators, CheckActuatorLimits) {
   EXPECT_NO_THROW(CheckActuatorLimits(ActuatorLimits{}));  // infinite = unlimited
-  EXPECT_THROW(CheckActuatorLimits(ActuatorLimits{0.0}), InputError);
-  EXPECT_THROW(CheckActuatorLimits(ActuatorLimits{30.0, -1.0}), InputError);
-  EXPECT_THROW(CheckActuatorLimits(ActuatorLimits{30.0, 0.01, std::nan("")}), InputError);
+  const auto with = [](auto change) {
+    ActuatorLimits l;
+    change(l);
+    return l;
+  };
+  EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.max_rod_dipole_Am2[2] = 0.0; })), InputError);
+  EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.max_wheel_torque_Nm = -1.0; })), InputError);
+  EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.max_wheel_momentum_Nms = std::nan(""); })), InputError);
+  EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.rod_duty_cycle = 0.0; })), InputError);
+  EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.rod_duty_cycle = 1.5; })), InputError);
+  EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.rod_resolution_Am2 = -1.0; })), InputError);
+  EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.rod_axes = {false, false, false}; })), InputError);
 }
 
 }  // namespace

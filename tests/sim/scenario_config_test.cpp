@@ -67,7 +67,7 @@ TEST_F(ConfigFile, MinimalConfigLoadsWithDocumentedDefaults) {
   EXPECT_EQ(c.StepCount(), 200);
   EXPECT_EQ(c.StepsPerControlSample(), 1);  // control_period_s defaults to the step
   EXPECT_EQ(c.controller.derivative_on, "measurement");
-  EXPECT_TRUE(std::isinf(c.actuators.max_rod_dipole_Am2));
+  EXPECT_TRUE(std::isinf(c.actuators.max_rod_dipole_Am2[0]));
   EXPECT_DOUBLE_EQ(c.controller.gains[1].N_rad_s, 1.0);
 }
 
@@ -140,7 +140,7 @@ TEST_F(ConfigFile, SetOverridesReachTheConfiguration) {
       p, {"orbit.altitude_km=600", "actuators.rods.max_dipole_Am2=30", "disturbances.gravity_gradient=true",
           "orbit.raan_deg=45"});
   EXPECT_DOUBLE_EQ(c.orbit.altitude_m, 600e3);
-  EXPECT_DOUBLE_EQ(c.actuators.max_rod_dipole_Am2, 30.0);
+  EXPECT_DOUBLE_EQ(c.actuators.max_rod_dipole_Am2[0], 30.0);
   EXPECT_TRUE(c.disturbances.gravity_gradient);
   EXPECT_DOUBLE_EQ(c.orbit.raan_rad, 45.0 * kDegToRad);
 }

@@ -1,0 +1,36 @@
+#pragma once
+/// Attitude knowledge of the flight software (docs/CONVENTIONS.md "Sensors, laws and orbits"):
+///   estimated 3-2-1 angles = true angles of B relative to O + white Gaussian noise per angle (1σ),
+///   R_BI_est = R_BO(estimated angles) · R_OI.
+/// The controller and every model-based allocation use the estimate; the plant and the metrics use
+/// the truth. With noise 0 the estimate IS the truth (the same matrix, bit for bit, no draws).
+/// Never throws; finite inputs give finite outputs.
+#include <Eigen/Core>
+
+#include "sensors/random_stream.hpp"
+
+namespace magsim {
+
+struct AttitudeKnowledgeConfig {   // section `sensors.attitude`
+  double noise_rad{0.0};           ///< 1σ per Euler angle [rad]
+};
+
+struct AttitudeEstimate {
+  Eigen::Vector3d angles_rad;      ///< estimated roll, pitch, yaw of B relative to O [rad]
+  Eigen::Matrix3d R_BI;            ///< inertial → body with the estimated angles [-]
+};
+
+class AttitudeKnowledge {
+ public:
+  explicit AttitudeKnowledge(const AttitudeKnowledgeConfig& config) : noise_rad_(config.noise_rad) {}
+  /// true_angles_rad: roll, pitch, yaw of B relative to O; R_OI: inertial → orbital; R_BI_true: the
+  /// true inertial → body rotation (returned as is when the noise is 0). Draws three deviates when
+  /// the noise is > 0.
+  AttitudeEstimate Estimate(const Eigen::Vector3d& true_angles_rad, const Eigen::Matrix3d& R_OI,
+                            const Eigen::Matrix3d& R_BI_true, RandomStream& noise) const;
+
+ private:
+  double noise_rad_;
+};
+
+}  // namespace magsim

@@ -1,0 +1,55 @@
+#pragma once
+/// One loop of the closed loop as a chain of stages (ARCHITECTURE.md "per loop"), each chosen once at
+/// setup from the configuration and talking through small value structs:
+///   sensing     sensors/loop_sensors.hpp     true state → Measurement
+///   control law control/control_law.hpp      Measurement, command → LawOutput (T_c and/or m_direct)
+///   allocation  control/allocator.hpp        LawOutput, B_used_B → AllocationResult (none: ideal loop)
+///   actuators   dynamics/actuator_stage.hpp  command, B_true_B → ActuatorOutput
+///   plant       dynamics/rigid_body.hpp      shared by all loops (one RK4 step)
+///   metrics     sim/loop_metrics.hpp         truth and delivered outputs → LoopMetrics
+/// The control law, allocation and sensing run at control samples; their outputs are held between
+/// them (zero-order hold). To add a law or a flight-mode switch, implement ControlLaw and build it in
+/// MakeLoopFromConfig; the step loop (closed_loop.cpp) does not change.
+#include <memory>
+#include <vector>
+
+#include "control/allocator.hpp"
+#include "control/control_law.hpp"
+#include "dynamics/actuator_stage.hpp"
+#include "dynamics/rigid_body.hpp"
+#include "sensors/loop_sensors.hpp"
+#include "sim/loop_environment.hpp"
+#include "sim/loop_metrics.hpp"
+#include "sim/scenario_config.hpp"
+
+namespace magsim {
+
+struct Loop {
+  // Stages.
+  std::unique_ptr<LoopSensors> sensors;
+  std::unique_ptr<ControlLaw> law;
+  std::unique_ptr<Allocator> allocator;     ///< null for an ideal loop (T_c applied directly)
+  std::unique_ptr<ActuatorStage> actuators;
+  MetricsRecorder metrics{0.0, 0.0};        ///< replaced by MakeLoopFromConfig
+  /// The loop's on-board model field in I this step (LoopEnvironment); null: ideal or magnetometer loop.
+  const Eigen::Vector3d* B_model_I{nullptr};
+  bool rods_off_when_sampling{false};       ///< duty < 1: the magnetometer sees no rod field
+
+  // State.
+  RigidBodyState body;
+  Measurement measurement;                  ///< held from the last control sample
+  LawOutput law_output;                     ///< held
+  AllocationResult allocation;              ///< held
+  Eigen::Vector3d m_delivered_B_Am2{Eigen::Vector3d::Zero()};  ///< last step's delivered dipole [A·m²]
+  bool alive{true};
+};
+
+/// The initial body state of every loop (docs/CONVENTIONS.md "Closed loop": attitude and rate
+/// relative to O at t = 0).
+RigidBodyState InitialBodyState(const ScenarioConfig& config, const CircularOrbit& orbit);
+
+/// Builds loop `index` of the configuration, registering its on-board model with `environment`.
+/// Throws InputError for unusable settings (bad gains, limits, model files).
+Loop MakeLoopFromConfig(const ScenarioConfig& config, std::size_t index, LoopEnvironment& environment);
+
+}  // namespace magsim
