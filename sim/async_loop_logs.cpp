@@ -33,8 +33,9 @@ void EvictFromCaches(const void* data, std::size_t bytes) {
 
 }  // namespace
 
-AsyncLoopLogs::AsyncLoopLogs(const std::vector<std::string>& paths, int digits) : staging_(paths.size()) {
-  for (const auto& p : paths) writers_.push_back(std::make_unique<LoopCsvWriter>(p, digits));
+AsyncLoopLogs::AsyncLoopLogs(const std::vector<std::string>& paths, int digits, bool sensor_columns)
+    : staging_(paths.size()) {
+  for (const auto& p : paths) writers_.push_back(std::make_unique<LoopCsvWriter>(p, digits, sensor_columns));
   for (auto& s : staging_) s.reserve(kChunkSamples);
   queue_.reserve(kMaxQueuedChunks);
   free_buffers_.reserve(kMaxQueuedChunks + 1);

@@ -26,7 +26,7 @@ namespace magsim {
 class AsyncLoopLogs {
  public:
   /// One CSV per path, numbers with `digits` significant digits (LoopCsvWriter).
-  AsyncLoopLogs(const std::vector<std::string>& paths, int digits);
+  AsyncLoopLogs(const std::vector<std::string>& paths, int digits, bool sensor_columns = false);
   ~AsyncLoopLogs();  // without Finish(): stops the writer and discards the temporary files
   AsyncLoopLogs(const AsyncLoopLogs&) = delete;
   AsyncLoopLogs& operator=(const AsyncLoopLogs&) = delete;

@@ -113,7 +113,8 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
         if (log_now) {
           sink(li, {t, {attitude.x(), attitude.y(), attitude.z()}, L.body.w_BI_B_rad_s, L.law_output.T_c_B_Nm,
                     Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0, L.body.wheel_momentum_Nms,
-                    L.measurement.B_used_B_T, B_true_B});
+                    L.measurement.B_used_B_T, B_true_B, L.measurement.b_meas_B_T, L.measurement.attitude_est_rad,
+                    0.0, 0.0});
         }
         continue;
       }
@@ -133,7 +134,8 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
       if (log_now) {
         sink(li, {t, {attitude.x(), attitude.y(), attitude.z()}, L.body.w_BI_B_rad_s, L.law_output.T_c_B_Nm,
                   out.tau_B_Nm, out.m_B_Am2, out.tau_wheel_Nm, L.body.wheel_momentum_Nms, L.measurement.B_used_B_T,
-                  B_true_B});
+                  B_true_B, L.measurement.b_meas_B_T, L.measurement.attitude_est_rad, out.rod_on_fraction,
+                  out.m_B_Am2.y()});
       }
       const Eigen::Vector3d T_ext_B = disturbances.Torque_B_Nm(R_BI, sample.r_I_m, B_true_B, out.T_mag_B_Nm);
       L.metrics.Accumulate(L.law_output.T_c_B_Nm, out, L.allocation.near_singular, dt);

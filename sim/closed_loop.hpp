@@ -31,8 +31,13 @@ struct LoopSample {
   Eigen::Vector3d m_B_Am2;               ///< delivered dipole (y = 0)
   double tau_wheel_Nm;
   double wheel_momentum_Nms;
-  Eigen::Vector3d B_model_B_T;           ///< the loop's model field in body axes (ideal: NaN)
+  Eigen::Vector3d B_model_B_T;           ///< the field the allocation uses, body axes: model or magnetometer (ideal: NaN)
   Eigen::Vector3d B_true_B_T;
+  // Sensor columns (written when the run models sensors, ScenarioConfig::SensorColumns()).
+  Eigen::Vector3d b_meas_B_T;            ///< magnetometer reading of the last control sample [T]
+  Eigen::Vector3d attitude_est_rad;      ///< estimated roll, pitch, yaw of the last control sample [rad]
+  double rod_on_fraction;                ///< fraction of the step the rods were on [-]
+  double m_y_B_Am2;                      ///< delivered y dipole (a y rod) [A·m²]
 };
 
 struct RunSummary {

@@ -24,7 +24,7 @@ namespace {
 
 // The loop logs in `directory` other than `written`, sorted by name.
 std::vector<std::string> StaleLoopLogs(const std::string& directory, const std::vector<std::string>& written) {
-  const std::string header = LoopCsvHeader();
+  const std::string header = LoopCsvHeader(false), sensor_header = LoopCsvHeader(true);
   std::vector<std::string> stale;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(directory, ec)) {
@@ -32,7 +32,7 @@ std::vector<std::string> StaleLoopLogs(const std::string& directory, const std::
     if (p.extension() != ".csv" || std::find(written.begin(), written.end(), p.string()) != written.end()) continue;
     std::ifstream in(p);
     std::string first_line;
-    if (std::getline(in, first_line) && first_line + "\n" == header) stale.push_back(p.string());
+    if (std::getline(in, first_line) && (first_line + "\n" == header || first_line + "\n" == sensor_header)) stale.push_back(p.string());
   }
   std::sort(stale.begin(), stale.end());
   return stale;
@@ -50,7 +50,7 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   std::optional<AsyncLoopLogs> logs;
   SampleSink sink;
   if (!log_paths.empty()) {
-    logs.emplace(log_paths, config.log_digits);
+    logs.emplace(log_paths, config.log_digits, config.SensorColumns());
     sink = [&logs](std::size_t i, const LoopSample& s) { logs->Write(i, s); };
   }
   // Silent for the first second: the paper maneuver takes ~25 ms, a 10⁷ s run tens of seconds.
@@ -138,7 +138,12 @@ void AddRunSubcommand(CLI::App& app) {
   cmd->footer(
       "Writes <loop>.csv logs (a row every output.log_interval_s, numbers with output.log_digits\n"
       "significant digits: 9 by default, 17 = lossless), summary.json and summary.csv. Each file\n"
-      "appears only when complete. The penalty is 100 (E_dipole - E_igrf) / E_igrf.\n"
+      "appears only when complete. The penalty is 100 (E_dipole - E_igrf) / E_igrf; summary.json's\n"
+      "penalties block compares every allocation loop with penalty.reference (default igrf).\n"
+      "Sensor keys (README table): sensors.magnetometer.{noise_nT, bias_nT, misalignment_deg,\n"
+      "scale_factor, resolution_nT, range_nT, rod_coupling_nT_per_Am2}, sensors.attitude.noise_deg,\n"
+      "seed; rods: actuators.rods.{axes, max_dipole_Am2, resolution_Am2, duty_cycle}; allocation.method\n"
+      "eq24 | least_squares | cross_product; a loop {name, actuation: allocation, field: magnetometer}.\n"
       "Ctrl-C stops a run cleanly: nothing is written and the exit status is 130.");
   cmd->callback([o] {
     InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/interrupt.hpp)

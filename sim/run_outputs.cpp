@@ -41,13 +41,15 @@ std::vector<double> ConfiguredDegrees(const std::array<double, 3>& rad) {
 
 }  // namespace
 
-std::string LoopCsvHeader() {
-  return "time_s,roll_deg,pitch_deg,yaw_deg,w_x_deg_s,w_y_deg_s,w_z_deg_s,"
-         "Tc_x_Nm,Tc_y_Nm,Tc_z_Nm,T_x_Nm,T_y_Nm,T_z_Nm,m_x_Am2,m_z_Am2,tau_wheel_Nm,h_wheel_Nms,"
-         "Bmodel_x_nT,Bmodel_y_nT,Bmodel_z_nT,Btrue_x_nT,Btrue_y_nT,Btrue_z_nT\n";
+std::string LoopCsvHeader(bool sensor_columns) {
+  return std::string("time_s,roll_deg,pitch_deg,yaw_deg,w_x_deg_s,w_y_deg_s,w_z_deg_s,"
+                     "Tc_x_Nm,Tc_y_Nm,Tc_z_Nm,T_x_Nm,T_y_Nm,T_z_Nm,m_x_Am2,m_z_Am2,tau_wheel_Nm,h_wheel_Nms,"
+                     "Bmodel_x_nT,Bmodel_y_nT,Bmodel_z_nT,Btrue_x_nT,Btrue_y_nT,Btrue_z_nT") +
+         (sensor_columns ? ",m_y_Am2,Bmeas_x_nT,Bmeas_y_nT,Bmeas_z_nT,roll_est_deg,pitch_est_deg,yaw_est_deg,rods_on" : "") +
+         "\n";
 }
 
-std::array<double, kLoopCsvColumns> LoopCsvValues(const LoopSample& s) {
+std::array<double, kLoopCsvColumnsWithSensors> LoopCsvValues(const LoopSample& s) {
   return {s.time_s,
           s.attitude_rad[0] * kRadToDeg,
           s.attitude_rad[1] * kRadToDeg,
@@ -70,27 +72,36 @@ std::array<double, kLoopCsvColumns> LoopCsvValues(const LoopSample& s) {
           s.B_model_B_T.z() * kNanoteslaPerTesla,
           s.B_true_B_T.x() * kNanoteslaPerTesla,
           s.B_true_B_T.y() * kNanoteslaPerTesla,
-          s.B_true_B_T.z() * kNanoteslaPerTesla};
+          s.B_true_B_T.z() * kNanoteslaPerTesla,
+          s.m_y_B_Am2,
+          s.b_meas_B_T.x() * kNanoteslaPerTesla,
+          s.b_meas_B_T.y() * kNanoteslaPerTesla,
+          s.b_meas_B_T.z() * kNanoteslaPerTesla,
+          s.attitude_est_rad.x() * kRadToDeg,
+          s.attitude_est_rad.y() * kRadToDeg,
+          s.attitude_est_rad.z() * kRadToDeg,
+          s.rod_on_fraction};
 }
 
-LoopCsvWriter::LoopCsvWriter(const std::string& path, int digits) : file_(path), digits_(digits) {}
+LoopCsvWriter::LoopCsvWriter(const std::string& path, int digits, bool sensor_columns)
+    : file_(path), digits_(digits), columns_(sensor_columns ? kLoopCsvColumnsWithSensors : kLoopCsvColumns) {}
 
 void LoopCsvWriter::StartBuffer() {
   // Allocated on first use, that is on the writer thread of AsyncLoopLogs, which then also takes
   // the page faults of first touching it.
   buffer_.resize(kBufferBytes);
-  const std::string header = LoopCsvHeader();
+  const std::string header = LoopCsvHeader(columns_ == kLoopCsvColumnsWithSensors);
   std::memcpy(buffer_.data(), header.data(), header.size());
   used_ = header.size();
 }
 
 void LoopCsvWriter::Write(const LoopSample& s) {
-  const std::array<double, kLoopCsvColumns> values = LoopCsvValues(s);
+  const std::array<double, kLoopCsvColumnsWithSensors> values = LoopCsvValues(s);
   // Formatted straight into the byte buffer (no std::string appends): the text of the logs is the
   // writer thread's whole job, and appends cost as much as the formatting.
   if (buffer_.empty()) StartBuffer();
   if (used_ + kMaxRowBytes > buffer_.size()) Flush();
-  char* end = FormatGeneralRow(buffer_.data() + used_, values, digits_);
+  char* end = FormatGeneralRow(buffer_.data() + used_, std::span<const double>(values.data(), columns_), digits_);
   used_ = static_cast<std::size_t>(end - buffer_.data());
 }
 
@@ -105,12 +116,12 @@ void LoopCsvWriter::Commit() {
   file_.Commit();
 }
 
-Penalties ComputePenalties(const RunSummary& s) {
+Penalties ComputePenalty(const RunSummary& s, const std::string& loop, const std::string& reference) {
   Penalties p;
-  const LoopMetrics* d = FindLoop(s, "dipole");
-  const LoopMetrics* r = FindLoop(s, "igrf");
+  const LoopMetrics* d = FindLoop(s, loop);
+  const LoopMetrics* r = FindLoop(s, reference);
   if (!d || !r) {
-    p.note = "no loops named dipole and igrf";
+    p.note = "no loops named " + loop + " and " + reference;
     return p;
   }
   if (d->status != "ok" || r->status != "ok") {
@@ -127,6 +138,17 @@ Penalties ComputePenalties(const RunSummary& s) {
   p.dipole_effort = PenaltyPercent(d->dipole_effort_Am2s, r->dipole_effort_Am2s);
   p.dipole_energy = PenaltyPercent(d->dipole_energy_A2m4s, r->dipole_energy_A2m4s);
   return p;
+}
+
+Penalties ComputePenalties(const RunSummary& s) { return ComputePenalty(s, "dipole", "igrf"); }
+
+std::vector<std::pair<std::string, Penalties>> ComputeLoopPenalties(const RunSummary& s, const std::string& reference) {
+  std::vector<std::pair<std::string, Penalties>> out;
+  for (const LoopMetrics& L : s.loops) {
+    if (L.field_source.empty() || L.name == reference) continue;  // ideal loops and the reference itself
+    out.emplace_back(L.name, ComputePenalty(s, L.name, reference));
+  }
+  return out;
 }
 
 namespace {
@@ -186,7 +208,43 @@ void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string
   j.Number("rods_max_dipole_Am2", c.actuators.max_rod_dipole_Am2[0]);
   j.Number("wheel_max_torque_Nm", c.actuators.max_wheel_torque_Nm);
   j.Number("wheel_max_momentum_Nms", c.actuators.max_wheel_momentum_Nms);
+  {
+    std::string axes;
+    static constexpr const char* kAxisNames[3] = {"x", "y", "z"};
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (c.actuators.rod_axes[i]) axes += std::string(axes.empty() ? "" : ",") + kAxisNames[i];
+    }
+    j.String("rods_axes", axes);
+  }
+  j.Numbers("rods_max_dipole_per_axis_Am2",
+            std::vector<double>(c.actuators.max_rod_dipole_Am2.begin(), c.actuators.max_rod_dipole_Am2.end()));
+  j.Number("rods_resolution_Am2", c.actuators.rod_resolution_Am2);
+  j.Number("rods_duty_cycle", c.actuators.rod_duty_cycle);
   j.String("note", "null means unlimited");
+  j.EndObject();
+  {
+    const MagnetometerConfig& m = c.sensors.magnetometer;
+    const auto nT = [](double t) { return t * kNanoteslaPerTesla; };
+    j.BeginObject("sensors");
+    j.BeginObject("magnetometer");
+    j.Number("noise_nT", nT(m.noise_T));
+    j.Numbers("bias_nT", {nT(m.bias_T[0]), nT(m.bias_T[1]), nT(m.bias_T[2])});
+    j.Numbers("misalignment_deg", ConfiguredDegrees(m.misalignment_rad));
+    j.Numbers("scale_factor", std::vector<double>(m.scale_factor.begin(), m.scale_factor.end()));
+    j.Number("resolution_nT", nT(m.resolution_T));
+    j.Number("range_nT", nT(m.range_T));
+    std::vector<double> coupling;
+    for (double v : m.rod_coupling_T_per_Am2) coupling.push_back(nT(v));
+    j.Numbers("rod_coupling_nT_per_Am2", coupling);
+    j.EndObject();
+    j.BeginObject("attitude");
+    j.Number("noise_deg", ConfiguredDegrees(c.sensors.attitude.noise_rad));
+    j.EndObject();
+    j.EndObject();
+  }
+  j.String("seed", std::to_string(c.seed));
+  j.BeginObject("penalty");
+  j.String("reference", c.penalty_reference);
   j.EndObject();
   j.BeginObject("allocation");
   j.String("method", c.allocation.method);
@@ -221,6 +279,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
     j.String("name", L.name);
     j.String("model", L.model_label);
     j.String("model_file", L.model_file);
+    j.String("field", L.field_source.empty() ? "none (ideal)" : L.field_source);
     j.String("status", L.status);
     j.String("message", L.message);
     j.Numbers("final_attitude_deg", Degrees(L.final_attitude_rad));
@@ -249,6 +308,23 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   j.Number("roll_yaw", p.roll_yaw);
   j.Number("dipole_effort", p.dipole_effort);
   j.Number("dipole_energy", p.dipole_energy);
+  j.EndObject();
+  j.BeginObject("penalties");
+  j.String("reference", c.penalty_reference);
+  j.String("definition", "per allocation loop: 100 (E_loop - E_reference) / E_reference of the applied effort integrals");
+  j.BeginArray("loops");
+  for (const auto& [name, lp] : ComputeLoopPenalties(s, c.penalty_reference)) {
+    j.BeginObject();
+    j.String("name", name);
+    if (!lp.available) j.String("note", lp.note);
+    j.Number("roll", lp.roll);
+    j.Number("yaw", lp.yaw);
+    j.Number("roll_yaw", lp.roll_yaw);
+    j.Number("dipole_effort", lp.dipole_effort);
+    j.Number("dipole_energy", lp.dipole_energy);
+    j.EndObject();
+  }
+  j.EndArray();
   j.EndObject();
   WriteScenarioJson(j, c, s.truth_label, s.truth_model_file);
   j.EndObject();

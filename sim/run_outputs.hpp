@@ -6,6 +6,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/atomic_file.hpp"
@@ -15,30 +16,34 @@
 
 namespace magsim {
 
-/// Header of a loop CSV: column names with units.
-std::string LoopCsvHeader();
+/// Header of a loop CSV: column names with units; with sensor_columns the 8 sensor columns follow
+/// (m_y_Am2, Bmeas_*_nT, roll/pitch/yaw_est_deg, rods_on).
+std::string LoopCsvHeader(bool sensor_columns = false);
 
 inline constexpr std::size_t kLoopCsvColumns = 23;
+inline constexpr std::size_t kLoopCsvColumnsWithSensors = kLoopCsvColumns + 8;
 
-/// One row of a loop CSV in the header's order and units (degrees, nT; the rest SI).
-std::array<double, kLoopCsvColumns> LoopCsvValues(const LoopSample& s);
+/// One row of a loop CSV in the header's order and units (degrees, nT; the rest SI), sensor columns
+/// included (the writer drops them when the run has none).
+std::array<double, kLoopCsvColumnsWithSensors> LoopCsvValues(const LoopSample& s);
 
 /// Streams LoopSample rows into an atomic file, each number with `digits` significant digits as
 /// printf("%.*g") prints it (17 digits read back to the same double), formatting into a byte
 /// buffer that is written in large blocks.
 class LoopCsvWriter {
  public:
-  LoopCsvWriter(const std::string& path, int digits);
+  LoopCsvWriter(const std::string& path, int digits, bool sensor_columns = false);
   void Write(const LoopSample& s);
   void Commit();
 
  private:
-  static constexpr std::size_t kMaxRowBytes = kLoopCsvColumns * (kMaxGeneralChars + 1) + 1;  // FormatGeneralRow's room
+  static constexpr std::size_t kMaxRowBytes = kLoopCsvColumnsWithSensors * (kMaxGeneralChars + 1) + 1;  // FormatGeneralRow's room
   static constexpr std::size_t kBufferBytes = 1 << 15;  // small: fresh pages are expensive
   void StartBuffer();
   void Flush();
   AtomicOutputFile file_;
   int digits_;
+  std::size_t columns_;
   std::vector<char> buffer_;
   std::size_t used_{0};
 };
@@ -52,6 +57,10 @@ struct Penalties {
   std::string note;
 };
 Penalties ComputePenalties(const RunSummary& summary);
+/// The penalties of loop `loop` against loop `reference` (the same rules).
+Penalties ComputePenalty(const RunSummary& summary, const std::string& loop, const std::string& reference);
+/// Every allocation loop other than `reference` against it, in the loops' order (penalty.reference).
+std::vector<std::pair<std::string, Penalties>> ComputeLoopPenalties(const RunSummary& summary, const std::string& reference);
 
 void WriteSummaryJson(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);
 /// `magsim run --check`: the loops' models and the resolved configuration, as summary.json would

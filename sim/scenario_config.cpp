@@ -92,11 +92,70 @@ void ReadSpacecraft(YamlReader r, SpacecraftConfig& s) {
   r.RejectUnknownKeys();
 }
 
+void ReadSensors(YamlReader r, SensorsConfig& s) {
+  constexpr double kT = 1e-9;  // nT → T, converted once here
+  YamlReader m = r.Section("magnetometer");
+  MagnetometerConfig& g = s.magnetometer;
+  const double noise_nT = m.Number("noise_nT", 0.0);
+  m.Require(std::isfinite(noise_nT) && noise_nT >= 0.0 && noise_nT <= 1e5, "noise_nT", "must be in [0, 1e5] nT");
+  g.noise_T = noise_nT * kT;
+  const std::array<double, 3> bias = m.Vector3("bias_nT", {0, 0, 0});
+  for (double b : bias) m.Require(std::fabs(b) <= 1e6, "bias_nT", "entries must be within ±1e6 nT");
+  g.bias_T = {bias[0] * kT, bias[1] * kT, bias[2] * kT};
+  const std::array<double, 3> mis = m.Vector3("misalignment_deg", {0, 0, 0});
+  for (double a : mis) m.Require(std::fabs(a) <= 10.0, "misalignment_deg", "entries must be within ±10° (a small rotation)");
+  g.misalignment_rad = Radians(mis);
+  g.scale_factor = m.Vector3("scale_factor", {0, 0, 0});
+  for (double f : g.scale_factor) m.Require(std::fabs(f) < 0.5, "scale_factor", "entries must be within (−0.5, 0.5) (fractional)");
+  const double resolution_nT = m.Number("resolution_nT", 0.0);
+  m.Require(std::isfinite(resolution_nT) && resolution_nT >= 0.0 && resolution_nT <= 1e4, "resolution_nT",
+            "must be in [0, 1e4] nT (0 = no quantization)");
+  g.resolution_T = resolution_nT * kT;
+  const double range_nT = m.Number("range_nT", kUnlimited);
+  m.Require(range_nT > 0.0, "range_nT", "must be > 0 nT (.inf = no saturation)");
+  g.range_T = range_nT * kT;
+  const std::array<double, 9> coupling = m.Matrix3("rod_coupling_nT_per_Am2", {0, 0, 0, 0, 0, 0, 0, 0, 0});
+  for (std::size_t i = 0; i < 9; ++i) {
+    m.Require(std::isfinite(coupling[i]) && std::fabs(coupling[i]) <= 1e6, "rod_coupling_nT_per_Am2",
+              "entries must be finite and within ±1e6 nT/(A·m²)");
+    g.rod_coupling_T_per_Am2[i] = coupling[i] * kT;
+  }
+  m.RejectUnknownKeys();
+  YamlReader a = r.Section("attitude");
+  const double noise_deg = a.Number("noise_deg", 0.0);
+  a.Require(std::isfinite(noise_deg) && noise_deg >= 0.0 && noise_deg <= 10.0, "noise_deg", "must be in [0, 10] degrees");
+  s.attitude.noise_rad = noise_deg * kDegToRad;
+  a.RejectUnknownKeys();
+  r.RejectUnknownKeys();
+}
+
 void ReadActuators(YamlReader r, ActuatorLimits& a) {
   YamlReader rods = r.Section("rods");
-  const double max_dipole = rods.Number("max_dipole_Am2", kUnlimited);
-  rods.Require(max_dipole > 0.0, "max_dipole_Am2", "must be > 0 (.inf for no limit)");
-  a.max_rod_dipole_Am2 = {max_dipole, max_dipole, max_dipole};
+  if (rods.Has("axes")) {
+    a.rod_axes = {false, false, false};
+    const std::vector<std::string> axes = rods.StringList("axes", {});
+    rods.Require(!axes.empty(), "axes", "needs at least one of x, y, z");
+    for (const std::string& axis : axes) {
+      const std::size_t i = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : 3;
+      rods.Require(i < 3, "axes", "each entry must be x, y or z");
+      rods.Require(!a.rod_axes[i], "axes", "lists an axis twice");
+      a.rod_axes[i] = true;
+    }
+  }
+  if (rods.IsList("max_dipole_Am2")) {
+    const std::array<double, 3> limits = rods.Vector3("max_dipole_Am2", {kUnlimited, kUnlimited, kUnlimited});
+    for (double m : limits) rods.Require(m > 0.0, "max_dipole_Am2", "each entry must be > 0 (.inf for no limit)");
+    a.max_rod_dipole_Am2 = limits;
+  } else {
+    const double max_dipole = rods.Number("max_dipole_Am2", kUnlimited);
+    rods.Require(max_dipole > 0.0, "max_dipole_Am2", "must be > 0 (.inf for no limit)");
+    a.max_rod_dipole_Am2 = {max_dipole, max_dipole, max_dipole};
+  }
+  a.rod_resolution_Am2 = rods.Number("resolution_Am2", 0.0);
+  rods.Require(std::isfinite(a.rod_resolution_Am2) && a.rod_resolution_Am2 >= 0.0, "resolution_Am2",
+               "must be finite and ≥ 0 (0 = no quantization)");
+  a.rod_duty_cycle = rods.Number("duty_cycle", 1.0);
+  rods.Require(a.rod_duty_cycle > 0.0 && a.rod_duty_cycle <= 1.0, "duty_cycle", "must be in (0, 1]");
   rods.RejectUnknownKeys();
   YamlReader wheel = r.Section("wheel");
   a.max_wheel_torque_Nm = wheel.Number("max_torque_Nm", kUnlimited);
@@ -115,6 +174,15 @@ int ScenarioConfig::StepsPerControlSample() const {
 }
 int ScenarioConfig::StepsPerLogSample() const {
   return log_interval_s > 0 ? static_cast<int>(Multiple(log_interval_s, step_s)) : 0;
+}
+
+bool ScenarioConfig::SensorColumns() const {
+  bool magnetometer_loop = false;
+  for (const auto& loop : loops) magnetometer_loop = magnetometer_loop || loop.field_from_magnetometer;
+  const ActuatorLimits rods_default;
+  return magnetometer_loop || !sensors.magnetometer.Ideal() || sensors.attitude.noise_rad > 0.0 ||
+         actuators.rod_axes != rods_default.rod_axes || actuators.rod_resolution_Am2 > 0.0 ||
+         actuators.rod_duty_cycle < 1.0;
 }
 
 ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std::string>& set_flags) {
@@ -173,10 +241,16 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
   }
 
   ReadActuators(r.Section("actuators"), c.actuators);
+  ReadSensors(r.Section("sensors"), c.sensors);
+  c.seed = r.Unsigned64("seed", 0);
 
   {
     YamlReader a = r.Section("allocation");
-    c.allocation.method = a.Choice("method", "eq24", {"eq24", "least_squares"});
+    c.allocation.method = a.Choice("method", "eq24", {"eq24", "least_squares", "cross_product"});
+    if (c.allocation.method != "cross_product") {
+      a.Require(c.actuators.rod_axes[0] && c.actuators.rod_axes[2], "method",
+                "eq24 and least_squares need rods on x and z (actuators.rods.axes); cross_product takes any");
+    }
     c.allocation.singular_fraction = a.Number("singular_fraction", kDefaultSingularFraction);
     c.allocation.regularization = a.Number("regularization", 1e-6);
     a.Require(c.allocation.singular_fraction > 0.0 && c.allocation.singular_fraction < 1.0, "singular_fraction",
@@ -214,9 +288,15 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
       loop.ideal = e.Choice("actuation", "allocation", {"ideal", "allocation"}) == "ideal";
       if (loop.ideal) {
         if (e.Has("model")) e.Fail("model", "an ideal loop applies T_c directly and uses no field model");
+        if (e.Has("field")) e.Fail("field", "an ideal loop applies T_c directly and uses no field");
       } else {
-        if (!e.Has("model")) e.Fail("model", "an allocation loop needs its on-board field model {model, kind}");
-        loop.model = ReadFieldSpec(e.Section("model"), true);
+        loop.field_from_magnetometer = e.Choice("field", "model", {"model", "magnetometer"}) == "magnetometer";
+        if (loop.field_from_magnetometer) {
+          if (e.Has("model")) e.Fail("model", "a loop with field: magnetometer allocates with the reading, not a model");
+        } else {
+          if (!e.Has("model")) e.Fail("model", "an allocation loop needs its on-board field model {model, kind}");
+          loop.model = ReadFieldSpec(e.Section("model"), true);
+        }
       }
       e.RejectUnknownKeys();
       c.loops.push_back(loop);
@@ -241,6 +321,20 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
     m.Require(c.metrics.settling_band_rad > 0.0, "settling_band_deg", "must be > 0");
     m.Require(c.metrics.convergence_tolerance_rad > 0.0, "convergence_tolerance_deg", "must be > 0");
     m.RejectUnknownKeys();
+  }
+  {
+    YamlReader p = r.Section("penalty");
+    const bool explicit_reference = p.Has("reference");
+    c.penalty_reference = p.String("reference", "igrf");
+    const LoopConfig* reference = nullptr;
+    for (const auto& loop : c.loops) {
+      if (loop.name == c.penalty_reference) reference = &loop;
+    }
+    if (explicit_reference) {
+      p.Require(reference != nullptr, "reference", "must name one of the loops");
+      p.Require(!reference->ideal, "reference", "must be an allocation loop (the ideal loop has no field)");
+    }
+    p.RejectUnknownKeys();
   }
   r.RejectUnknownKeys();
   return c;

@@ -102,6 +102,10 @@ struct ScenarioConfig {
   long long StepCount() const;
   int StepsPerControlSample() const;
   int StepsPerLogSample() const;
+  /// True when the run models sensors or non-default rods (a magnetometer error, attitude noise, a
+  /// `field: magnetometer` loop, rod axes other than x, z, quantization or duty cycling): the loop
+  /// logs then carry the sensor columns. Otherwise the logs keep the paper configuration's columns.
+  bool SensorColumns() const;
 };
 
 /// Loads and validates `path` with `--set` overrides applied first. Throws InputError.

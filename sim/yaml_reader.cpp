@@ -1,5 +1,6 @@
 #include "yaml_reader.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -161,6 +162,33 @@ bool YamlReader::Bool(const std::string& key, bool fallback) {
   return v;
 }
 
+std::uint64_t YamlReader::Unsigned64(const std::string& key, std::uint64_t fallback) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  const std::string t = n.IsScalar() ? n.Scalar() : std::string();
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || ec != std::errc() ||
+      end != t.data() + t.size()) {
+    Fail(key, "must be a whole number in [0, 18446744073709551615]");
+  }
+  return v;
+}
+bool YamlReader::IsList(const std::string& key) const {
+  const YAML::Node n = Lookup(key);
+  return n.IsDefined() && n.IsSequence();
+}
+std::vector<std::string> YamlReader::StringList(const std::string& key, const std::vector<std::string>& fallback) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (!n.IsSequence()) Fail(key, "must be a list of strings");
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) Fail(key, "must be a list of strings");
+    v.push_back(n[i].Scalar());
+  }
+  return v;
+}
 std::string YamlReader::String(const std::string& key, const std::string& fallback) {
   const YAML::Node n = Child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;

@@ -5,6 +5,7 @@
 ///   configs/x.yaml:12:5: controller.roll.P = -1: must be ≥ 0
 /// Values changed by `--set KEY=VALUE` are reported as coming from that flag instead of a line.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <set>
@@ -43,6 +44,12 @@ class YamlReader {
   /// One of `choices`.
   std::string Choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
   std::array<double, 3> Vector3(const std::string& key, const std::array<double, 3>& fallback);
+  /// A whole number in [0, 2⁶⁴ − 1] written in decimal digits (seeds).
+  std::uint64_t Unsigned64(const std::string& key, std::uint64_t fallback);
+  /// True when the key holds a sequence.
+  bool IsList(const std::string& key) const;
+  /// A sequence of strings.
+  std::vector<std::string> StringList(const std::string& key, const std::vector<std::string>& fallback);
   /// A 3×3 matrix given as three rows, or its diagonal as three numbers.
   std::array<double, 9> Matrix3(const std::string& key, const std::array<double, 9>& fallback);
 

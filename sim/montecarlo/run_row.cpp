@@ -61,7 +61,9 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
   std::string& status = f[f.size() - 2];
   std::string& message = f.back();
   try {
-    std::vector<std::string> sets = draw.overrides;
+    // The run's seed seeds every sensor noise stream (first, so a dispersion of `seed` still wins).
+    std::vector<std::string> sets = {"seed=" + std::to_string(draw.seed)};
+    sets.insert(sets.end(), draw.overrides.begin(), draw.overrides.end());
     if (log_dir.empty()) sets.push_back("output.log_interval_s=0");  // per-run logs only when asked
     const ScenarioConfig config = LoadScenarioConfig(spec.base_path, sets);
     f[metrics_begin] = FormatDouble(config.orbit.inclination_rad * kRadToDeg);

@@ -178,5 +178,29 @@ TEST(control_allocation, SaturatedAllocationNeverExceedsLimitsAndKeepsDirection)
   EXPECT_GT(rod_saturated, kTrials / 10);  // the limits were actually exercised
 }
 
+// Cross-product law (truth: the vector identity (B × T) × B = T|B|² − B(B·T)): with three rods the
+// rods' torque m × B is the part of T_c perpendicular to B, and the wheel closes the y component.
+TEST(control_allocation, CrossProductGivesThePerpendicularTorque) {
+  CaseGenerator gen(11);
+  for (int i = 0; i < kTrials; ++i) {
+    const RandomCase c = gen.Next();
+    const AllocationResult r = AllocateCrossProduct(c.T_c_B_Nm, c.B_B_T);
+    const Eigen::Vector3d b = c.B_B_T.normalized();
+    const Eigen::Vector3d T_perp = c.T_c_B_Nm - c.T_c_B_Nm.dot(b) * b;
+    const Eigen::Vector3d T_rods = r.m_B_Am2.cross(c.B_B_T);
+    ASSERT_LT((T_rods - T_perp).norm(), 1e-12 * c.T_c_B_Nm.norm());
+    ASSERT_NEAR(r.m_B_Am2.dot(c.B_B_T), 0.0, 1e-12 * r.m_B_Am2.norm() * c.B_B_T.norm());  // m ⟂ B
+    ASSERT_NEAR(T_rods.y() + r.tau_wheel_Nm, c.T_c_B_Nm.y(), 1e-12 * c.T_c_B_Nm.norm());
+    ASSERT_FALSE(r.near_singular);
+  }
+  // Without a y rod the y dipole is zero; no field gives no dipole and the wheel keeps T_c,y.
+  const Eigen::Vector3d T(1e-3, 2e-3, -1e-3), B(2e-5, 1e-5, -3e-5);
+  EXPECT_EQ(AllocateCrossProduct(T, B, {true, false, true}).m_B_Am2.y(), 0.0);
+  const AllocationResult none = AllocateCrossProduct(T, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(none.near_singular);
+  EXPECT_EQ(none.m_B_Am2, Eigen::Vector3d::Zero());
+  EXPECT_EQ(none.tau_wheel_Nm, T.y());
+}
+
 }  // namespace
 }  // namespace magsim

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "dynamics/actuator_stage.hpp"
 #include "fieldmodels/input_error.hpp"
 
 namespace magsim {
@@ -123,6 +124,44 @@ TEST(dynamics_actuators, CheckActuatorLimits) {
   EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.rod_duty_cycle = 1.5; })), InputError);
   EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.rod_resolution_Am2 = -1.0; })), InputError);
   EXPECT_THROW(CheckActuatorLimits(with([](ActuatorLimits& l) { l.rod_axes = {false, false, false}; })), InputError);
+}
+
+// Duty cycle (truth: the definition, on for the first duty·T_s of each period): the mean delivered
+// dipole over a control period equals duty × the command, for periods of 1 and of 7 steps.
+TEST(dynamics_actuators, DutyCycleMeanDipoleIsDutyTimesCommand) {
+  const Eigen::Vector3d m_cmd(4.0, 0.0, -2.5), B(1e-5, 2e-5, -3e-5);
+  for (const int steps : {1, 7}) {
+    for (const double duty : {1.0, 0.8, 0.5, 0.3, 0.05}) {
+      ActuatorLimits limits;
+      limits.rod_duty_cycle = duty;
+      const RodWheelActuators rods(limits, steps);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int k = 0; k < steps; ++k) sum += rods.Apply({Eigen::Vector3d::Zero(), m_cmd, 0.0}, 0.0, B, k).m_B_Am2;
+      EXPECT_LT((sum / steps - duty * m_cmd).norm(), 1e-14 * m_cmd.norm()) << steps << " steps, duty " << duty;
+      EXPECT_EQ(rods.OffWhenSampling(), duty < 1.0);
+    }
+  }
+}
+
+// Rod axes, per-axis limits and quantization (truth: hand values).
+TEST(dynamics_actuators, RodAxesLimitsAndResolution) {
+  ActuatorLimits limits;
+  limits.rod_axes = {true, true, false};
+  limits.max_rod_dipole_Am2 = {10.0, 5.0, 10.0};
+  limits.rod_resolution_Am2 = 0.5;
+  // (8, 8, 3): z has no rod → 0; worst ratio max(8/10, 8/5) = 1.6 → (5, 5); quantized stays (5, 5).
+  ActuatorOutput out = ApplyActuators({8.0, 8.0, 3.0}, 0.0, 0.0, Eigen::Vector3d(0, 0, 1e-5), limits);
+  EXPECT_TRUE(out.rod_saturated);
+  EXPECT_EQ(out.m_B_Am2, Eigen::Vector3d(5.0, 5.0, 0.0));
+  // (1.3, −0.2, 0): no saturation; 1.3 → 1.5, −0.2 → 0 (nearest multiples of 0.5).
+  out = ApplyActuators({1.3, -0.2, 0.0}, 0.0, 0.0, Eigen::Vector3d(0, 0, 1e-5), limits);
+  EXPECT_FALSE(out.rod_saturated);
+  EXPECT_DOUBLE_EQ(out.m_B_Am2.x(), 1.5);
+  EXPECT_DOUBLE_EQ(out.m_B_Am2.y(), 0.0);
+  // A limit that is not a multiple of the step: 4.9 rounds to 5.0 > 4.9 and steps back to 4.5.
+  limits.max_rod_dipole_Am2 = {4.9, 5.0, 10.0};
+  out = ApplyActuators({4.9, 0.0, 0.0}, 0.0, 0.0, Eigen::Vector3d(0, 0, 1e-5), limits);
+  EXPECT_DOUBLE_EQ(out.m_B_Am2.x(), 4.5);
 }
 
 }  // namespace

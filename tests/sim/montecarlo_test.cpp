@@ -81,6 +81,28 @@ class MonteCarlo : public ::testing::Test {
   fs::path dir_;
 };
 
+// Contract (issue 10): the sensor noise draws from streams seeded by the run's own seed, so a
+// campaign with noisy sensors is byte-identical for 1 and 2 threads, and the noise differs between
+// runs (each run's efforts differ from the others').
+TEST_F(MonteCarlo, SensorNoiseIsIdenticalAcrossThreadCounts) {
+  const CampaignSpec spec = LoadCampaignSpec(WriteSpec(
+      "  - {key: orbit.raan_deg, choice: [0]}\n", 4,
+      ",sensors.magnetometer.noise_nT=300,sensors.attitude.noise_deg=0.1,"
+      "\"loops=[{name: dipole, actuation: allocation, model: {model: IGRF12, kind: dipole}},"
+      "{name: igrf, actuation: allocation, model: {model: IGRF12, kind: reference}},"
+      "{name: mag, actuation: allocation, field: magnetometer}]\""));
+  RunCampaign(spec, Options("t1", 1));
+  RunCampaign(spec, Options("t2", 2));
+  EXPECT_EQ(ReadFile(dir_ / "t1" / "runs.csv"), ReadFile(dir_ / "t2" / "runs.csv"));
+  // Same dispersion value (RAAN 0) in every run: only the noise seed differs, so the rows differ.
+  std::istringstream rows(ReadFile(dir_ / "t1" / "runs.csv"));
+  std::string header, a, b;
+  std::getline(rows, header);
+  std::getline(rows, a);
+  std::getline(rows, b);
+  EXPECT_NE(a.substr(a.find(",ok,") + 1), b.substr(b.find(",ok,") + 1));
+}
+
 // Contract: rows depend only on (seed, run index), so 1 and 2 threads give byte-identical files.
 TEST_F(MonteCarlo, ThreadCountDoesNotChangeAnyOutputByte) {
   const CampaignSpec spec = LoadCampaignSpec(WriteSpec(kAllKinds));
