@@ -1,8 +1,11 @@
-# control: filtered PD law (paper Section 4.5), actuator allocation (paper Eq. 24, least squares),
-# B-dot laws and their gain, wheel unloading, rod limits and the flight-mode sequencer (issue 11)
+# control: the control-law stage (filtered PD, paper Section 4.5; flight modes with B-dot and wheel
+# unloading, issue 11), the allocation stage (paper Eq. 24, least squares, cross product), the B-dot
+# gain, rod limits and the flight-mode sequencer
 add_library(magsim_control
   pd_controller.cpp
+  pd_attitude_law.cpp
   allocation.cpp
+  allocator.cpp
   rod_limits.cpp
   bdot.cpp
   bdot_gain.cpp
@@ -10,6 +13,7 @@ add_library(magsim_control
   mode_sequencer.cpp
   flight_modes.cpp
 )
-# Repo root on the include path: headers read "control/…"; fieldmodels/input_error.hpp is header-only.
+# Repo root on the include path: headers read "control/…"; fieldmodels/input_error.hpp and
+# dynamics/attitude.hpp's WrapPi are header-only.
 target_include_directories(magsim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(magsim_control PUBLIC Eigen3::Eigen)

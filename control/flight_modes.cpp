@@ -2,24 +2,28 @@
 
 namespace magsim {
 
-FlightModes::FlightModes(ModeSequencer sequencer, const BdotParameters& bdot, const RodSet& rods,
-                         std::optional<UnloadingParameters> unloading)
-    : sequencer_(std::move(sequencer)), bdot_(bdot), rods_(rods), unloading_(unloading) {}
+FlightModesLaw::FlightModesLaw(ModeSequencer sequencer, const BdotParameters& bdot, const RodSet& rods,
+                               std::optional<UnloadingParameters> unloading, std::unique_ptr<PdAttitudeLaw> pd)
+    : sequencer_(std::move(sequencer)), bdot_(bdot), rods_(rods), unloading_(unloading), pd_(std::move(pd)) {}
 
-FlightModeDecision FlightModes::Sample(long long j, const FlightModeInputs& in) {
-  const bool changed = sequencer_.Update(j, in.rate_inertial_rad_s, in.rate_orbital_rad_s);
-  FlightModeDecision d;
-  d.law = sequencer_.active_spec().law;
-  if (d.law == ModeLaw::kBdot) {
+LawOutput FlightModesLaw::Sample(const Measurement& m, const Eigen::Vector3d& command_rad, double time_s) {
+  const bool changed = sequencer_.Update(sample_++, m.w_BI_B_rad_s.norm(), m.w_BO_B_rad_s.norm());
+  LawOutput out;
+  if (sequencer_.active_spec().law == ModeLaw::kBdot) {
     if (changed) bdot_state_ = BdotState{};
-    const BdotOutput out = BdotCommand(bdot_, in.b_B_T, bdot_state_, rods_);
-    bdot_state_ = out.next;
-    d.m_direct_B_Am2 = out.m_B_Am2;
-  } else {
-    d.restart_pd = changed;
-    if (unloading_) d.m_direct_B_Am2 = UnloadingDipole_B_Am2(*unloading_, in.wheel_momentum_Nms, in.b_unload_B_T);
+    const BdotOutput b = BdotCommand(bdot_, m.b_meas_B_T, bdot_state_, rods_);
+    bdot_state_ = b.next;
+    out.m_direct_B_Am2 = b.m_B_Am2;
+    out.has_direct_dipole = true;
+    return out;
   }
-  return d;
+  if (changed) pd_->Restart(m.attitude_est_rad);
+  out = pd_->Sample(m, command_rad, time_s);
+  if (unloading_) {
+    out.m_direct_B_Am2 = UnloadingDipole_B_Am2(*unloading_, m.wheel_momentum_Nms, m.B_used_B_T);
+    out.has_direct_dipole = true;
+  }
+  return out;
 }
 
 }  // namespace magsim

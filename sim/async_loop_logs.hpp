@@ -26,8 +26,9 @@ namespace magsim {
 class AsyncLoopLogs {
  public:
   /// One CSV per path, numbers with `digits` significant digits (LoopCsvWriter).
-  /// mode_names: see LoopCsvWriter (empty: no `mode` column).
-  AsyncLoopLogs(const std::vector<std::string>& paths, int digits, const std::vector<std::string>& mode_names = {});
+  /// sensor_columns, mode_names: see LoopCsvWriter.
+  AsyncLoopLogs(const std::vector<std::string>& paths, int digits, bool sensor_columns = false,
+                const std::vector<std::string>& mode_names = {});
   ~AsyncLoopLogs();  // without Finish(): stops the writer and discards the temporary files
   AsyncLoopLogs(const AsyncLoopLogs&) = delete;
   AsyncLoopLogs& operator=(const AsyncLoopLogs&) = delete;

@@ -66,8 +66,9 @@ void ReadBdot(YamlReader b, const ActuatorLimits& limits, BdotConfig& out) {
                                                    : BdotVariant::kBangBang;
   if (out.variant == BdotVariant::kBangBang) {
     if (b.Has("gain")) b.Fail("gain", "bang_bang has no gain (it commands ±actuators.rods.max_dipole_Am2)");
-    b.Require(std::isfinite(limits.max_rod_dipole_Am2), "variant",
-              "bang_bang needs a finite actuators.rods.max_dipole_Am2 (it commands ± that limit)");
+    bool finite = true;  // on every rod axis: bang_bang commands ± the limit there
+    for (int i = 0; i < 3; ++i) finite = finite && (!limits.rod_axes[i] || std::isfinite(limits.max_rod_dipole_Am2[i]));
+    b.Require(finite, "variant", "bang_bang needs a finite actuators.rods.max_dipole_Am2 (it commands ± that limit)");
   } else {
     if (!b.Has("gain")) b.Fail("gain", "is required for the classic and normalized variants");
     if (b.String("gain", "") == "avanzini_giulietti") {

@@ -69,7 +69,7 @@ void RunDetumbleGain(StudyRun& run) {
   CsvTable& table = run.output.Table(
       "detumble_gain.csv", {"variant", "rod_limit_Am2", "inclination_deg", "gain_ratio", "case", "gain",
                             "detumble_time_s", "rod_saturated_fraction"});
-  std::vector<double> rod_limits = {base.actuators.max_rod_dipole_Am2};
+  std::vector<double> rod_limits = {base.actuators.max_rod_dipole_Am2[0]};  // one limit for every rod
   if (also_unlimited && std::isfinite(rod_limits[0])) rod_limits.push_back(kUnlimited);
   run.results.String("scenario", scenario_path);
   run.results.Number("duration_s", duration_s);
@@ -96,7 +96,7 @@ void RunDetumbleGain(StudyRun& run) {
         for (double log_ratio : ratios) {
           const double ratio = bang ? std::nan("") : std::pow(10.0, log_ratio);
           ScenarioConfig c = inc;
-          c.actuators.max_rod_dipole_Am2 = limit;
+          c.actuators.max_rod_dipole_Am2 = {limit, limit, limit};
           c.flight.bdot.variant_name = variant;
           c.flight.bdot.gain_avanzini_giulietti = false;
           c.flight.bdot.variant = bang ? BdotVariant::kBangBang

@@ -154,7 +154,7 @@ TEST(control_allocation, SingularFieldsGiveFiniteOutputs) {
 
 TEST(control_allocation, SaturatedAllocationNeverExceedsLimitsAndKeepsDirection) {
   ActuatorLimits limits;
-  limits.max_rod_dipole_Am2 = 10.0;
+  limits.max_rod_dipole_Am2 = {10.0, 10.0, 10.0};
   limits.max_wheel_torque_Nm = 5e-4;
   limits.max_wheel_momentum_Nms = 0.5;
   CaseGenerator gen(4);
@@ -165,7 +165,7 @@ TEST(control_allocation, SaturatedAllocationNeverExceedsLimitsAndKeepsDirection)
     const RandomCase c = gen.Next();
     const AllocationResult r = AllocateEq24(c.T_c_B_Nm, c.B_B_T);
     const ActuatorOutput out = ApplyActuators(r.m_B_Am2, r.tau_wheel_Nm, momentum(rng), c.B_B_T, limits);
-    const double cap = limits.max_rod_dipole_Am2 * (1.0 + 4.0 * kEps64);  // one rounding of the scale
+    const double cap = limits.max_rod_dipole_Am2[0] * (1.0 + 4.0 * kEps64);  // one rounding of the scale
     ASSERT_LE(std::fabs(out.m_B_Am2.x()), cap);
     ASSERT_LE(std::fabs(out.m_B_Am2.z()), cap);
     ASSERT_LE(std::fabs(out.tau_wheel_Nm), limits.max_wheel_torque_Nm);
@@ -176,6 +176,30 @@ TEST(control_allocation, SaturatedAllocationNeverExceedsLimitsAndKeepsDirection)
     rod_saturated += out.rod_saturated ? 1 : 0;
   }
   EXPECT_GT(rod_saturated, kTrials / 10);  // the limits were actually exercised
+}
+
+// Cross-product law (truth: the vector identity (B × T) × B = T|B|² − B(B·T)): with three rods the
+// rods' torque m × B is the part of T_c perpendicular to B, and the wheel closes the y component.
+TEST(control_allocation, CrossProductGivesThePerpendicularTorque) {
+  CaseGenerator gen(11);
+  for (int i = 0; i < kTrials; ++i) {
+    const RandomCase c = gen.Next();
+    const AllocationResult r = AllocateCrossProduct(c.T_c_B_Nm, c.B_B_T);
+    const Eigen::Vector3d b = c.B_B_T.normalized();
+    const Eigen::Vector3d T_perp = c.T_c_B_Nm - c.T_c_B_Nm.dot(b) * b;
+    const Eigen::Vector3d T_rods = r.m_B_Am2.cross(c.B_B_T);
+    ASSERT_LT((T_rods - T_perp).norm(), 1e-12 * c.T_c_B_Nm.norm());
+    ASSERT_NEAR(r.m_B_Am2.dot(c.B_B_T), 0.0, 1e-12 * r.m_B_Am2.norm() * c.B_B_T.norm());  // m ⟂ B
+    ASSERT_NEAR(T_rods.y() + r.tau_wheel_Nm, c.T_c_B_Nm.y(), 1e-12 * c.T_c_B_Nm.norm());
+    ASSERT_FALSE(r.near_singular);
+  }
+  // Without a y rod the y dipole is zero; no field gives no dipole and the wheel keeps T_c,y.
+  const Eigen::Vector3d T(1e-3, 2e-3, -1e-3), B(2e-5, 1e-5, -3e-5);
+  EXPECT_EQ(AllocateCrossProduct(T, B, {true, false, true}).m_B_Am2.y(), 0.0);
+  const AllocationResult none = AllocateCrossProduct(T, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(none.near_singular);
+  EXPECT_EQ(none.m_B_Am2, Eigen::Vector3d::Zero());
+  EXPECT_EQ(none.tau_wheel_Nm, T.y());
 }
 
 }  // namespace

@@ -33,3 +33,4 @@ add_dependencies(output_directory_test magsim)  # the kill and signal cases run 
 # issue 13 classes 1-6: hostile inputs give located messages and exit status 2 (runs the binary too)
 magsim_add_test(input_validation_test input_validation_test.cpp LIBS magsim_montecarlo)
 add_dependencies(input_validation_test magsim)
+magsim_add_test(sensors_loop_test sensors_loop_test.cpp LIBS magsim_sim)
