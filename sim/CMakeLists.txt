@@ -5,6 +5,7 @@ add_library(magsim_sim
   field_command.cpp
   scenario_config.cpp
   field_source.cpp
+  orbit_source.cpp
   loop_environment.cpp
   loop_metrics.cpp
   loop_stages.cpp
@@ -16,12 +17,16 @@ add_library(magsim_sim
   progress.cpp
   interrupt.cpp
   run_command.cpp
+  orbit_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control magsim_sensors CLI11::CLI11 yaml-cpp)
 
 add_executable(magsim main.cpp)
 target_link_libraries(magsim PRIVATE magsim_sim)
+# The binary finds its data at <dir of the executable>/../share/magsim/data (fieldmodels/model_catalog.hpp),
+# so these two destinations must stay "bin" and "share/magsim/data" (see the top-level install rules).
+install(TARGETS magsim RUNTIME DESTINATION bin)
 
 add_subdirectory(studies)
 target_link_libraries(magsim_sim PUBLIC magsim_orbit_sampling)  # field --recommend-degree

@@ -47,7 +47,8 @@ struct ClosedLoopSetup {
         plant(inertia),
         environment(c) {
     loops.reserve(c.loops.size());
-    for (std::size_t i = 0; i < c.loops.size(); ++i) loops.push_back(MakeLoopFromConfig(c, i, environment));
+    const RigidBodyState initial_body = InitialBodyState(c, environment.orbit());
+    for (std::size_t i = 0; i < c.loops.size(); ++i) loops.push_back(MakeLoopFromConfig(c, i, environment, initial_body));
   }
   Eigen::Matrix3d inertia;
   RigidBodyPlant plant;

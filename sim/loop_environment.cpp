@@ -4,10 +4,12 @@
 
 #include "fieldmodels/frames.hpp"
 #include "fieldmodels/time.hpp"
+#include "sim/orbit_source.hpp"
 
 namespace magsim {
 
-LoopEnvironment::LoopEnvironment(const ScenarioConfig& c) : config_(c), orbit_(c.orbit), truth_(c.truth, c) {
+LoopEnvironment::LoopEnvironment(const ScenarioConfig& c)
+    : config_(c), orbit_(MakeOrbitPropagator(c)), truth_(c.truth, c) {
   models_.reserve(c.loops.size());
   model_field_I_.reserve(c.loops.size());
 }
@@ -34,7 +36,7 @@ const FieldSource& LoopEnvironment::SourceOf(const Eigen::Vector3d* field) const
 void LoopEnvironment::Update(long long k, bool control_sample) {
   const double t = static_cast<double>(k) * config_.step_s;  // integer tick → time, no accumulated sum
   time_s_ = t;
-  const CircularOrbit::State s = orbit_.At(t);
+  const OrbitState s = orbit_->At(t);
   sample_.r_I_m = s.r_I_m;
   sample_.R_OI = R_OI(s.r_I_m, s.v_I_m_s);
   sample_.R_IE = R_IE(GreenwichMeanSiderealAngle(config_.epoch.PlusSeconds(t)));

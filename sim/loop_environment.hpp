@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "dynamics/orbit.hpp"
+#include "dynamics/orbit_propagator.hpp"
 #include "sim/field_source.hpp"
 #include "sim/scenario_config.hpp"
 
@@ -18,7 +18,8 @@ namespace magsim {
 
 class LoopEnvironment {
  public:
-  /// Throws InputError for a missing model file or a run outside the truth's validity.
+  /// Throws InputError for an unusable orbit (orbit_source.hpp), a missing model file or a run outside
+  /// the truth's validity.
   explicit LoopEnvironment(const ScenarioConfig& config);
   LoopEnvironment(const LoopEnvironment&) = delete;
   LoopEnvironment& operator=(const LoopEnvironment&) = delete;
@@ -32,7 +33,7 @@ class LoopEnvironment {
   /// Advances to step k (t = k·step): orbit sample and truth always, models when control_sample.
   void Update(long long k, bool control_sample);
 
-  const CircularOrbit& orbit() const { return orbit_; }
+  OrbitPropagator& orbit() { return *orbit_; }
   const FieldSource& truth() const { return truth_; }
   const OrbitSample& sample() const { return sample_; }
   const Eigen::Vector3d& B_true_I_T() const { return B_true_I_; }
@@ -40,7 +41,7 @@ class LoopEnvironment {
 
  private:
   const ScenarioConfig& config_;
-  CircularOrbit orbit_;
+  std::unique_ptr<OrbitPropagator> orbit_;  ///< chosen once from orbit.type
   FieldSource truth_;
   Eigen::Vector3d B_true_I_{Eigen::Vector3d::Zero()};
   // Reserved for one model per loop, so the pointers handed out stay valid.

@@ -12,20 +12,21 @@ Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a
 
 }  // namespace
 
-RigidBodyState InitialBodyState(const ScenarioConfig& c, const CircularOrbit& orbit) {
-  const CircularOrbit::State s0 = orbit.At(0.0);
+RigidBodyState InitialBodyState(const ScenarioConfig& c, OrbitPropagator& orbit) {
+  const OrbitState s0 = orbit.At(0.0);
   const Eigen::Matrix3d R_OI0 = R_OI(s0.r_I_m, s0.v_I_m_s);
   const auto& a = c.spacecraft.initial_attitude_rad;
   const Eigen::Matrix3d R_BO0 = R_BO_Nonlinear({a[0], a[1], a[2]});
   const Eigen::Matrix3d R_IB0 = (R_BO0 * R_OI0).transpose();
   RigidBodyState body;
   body.q_IB = Eigen::Quaterniond(R_IB0).normalized();
-  body.w_BI_B_rad_s = ToVector(c.spacecraft.initial_rate_rad_s) + R_BO0 * w_OI_O(orbit.mean_motion_rad_s());
+  body.w_BI_B_rad_s = ToVector(c.spacecraft.initial_rate_rad_s) + R_BO0 * orbit.AngularVelocity_OI_O(s0);
   body.wheel_momentum_Nms = c.spacecraft.initial_wheel_momentum_Nms;
   return body;
 }
 
-Loop MakeLoopFromConfig(const ScenarioConfig& c, std::size_t index, LoopEnvironment& environment) {
+Loop MakeLoopFromConfig(const ScenarioConfig& c, std::size_t index, LoopEnvironment& environment,
+                        const RigidBodyState& initial_body) {
   const LoopConfig& lc = c.loops[index];
   const int control_ratio = c.StepsPerControlSample();
   Loop L;
@@ -35,7 +36,7 @@ Loop MakeLoopFromConfig(const ScenarioConfig& c, std::size_t index, LoopEnvironm
   L.law = std::make_unique<PdAttitudeLaw>(c.controller.gains, c.step_s * control_ratio,
                                           c.controller.derivative_on == "measurement",
                                           ToVector(c.spacecraft.initial_attitude_rad));
-  L.body = InitialBodyState(c, environment.orbit());
+  L.body = initial_body;
   L.measurement.B_used_B_T = Eigen::Vector3d::Constant(std::nan(""));
   if (lc.ideal) {
     L.actuators = std::make_unique<IdealActuators>();

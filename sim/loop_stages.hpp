@@ -46,10 +46,12 @@ struct Loop {
 
 /// The initial body state of every loop (docs/CONVENTIONS.md "Closed loop": attitude and rate
 /// relative to O at t = 0).
-RigidBodyState InitialBodyState(const ScenarioConfig& config, const CircularOrbit& orbit);
+/// Calls orbit.At(0) once.
+RigidBodyState InitialBodyState(const ScenarioConfig& config, OrbitPropagator& orbit);
 
-/// Builds loop `index` of the configuration, registering its on-board model with `environment`.
-/// Throws InputError for unusable settings (bad gains, limits, model files).
-Loop MakeLoopFromConfig(const ScenarioConfig& config, std::size_t index, LoopEnvironment& environment);
+/// Builds loop `index` of the configuration, starting from `initial_body`, and registers its on-board
+/// model with `environment`. Throws InputError for unusable settings (bad gains, limits, model files).
+Loop MakeLoopFromConfig(const ScenarioConfig& config, std::size_t index, LoopEnvironment& environment,
+                        const RigidBodyState& initial_body);
 
 }  // namespace magsim

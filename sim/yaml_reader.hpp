@@ -50,6 +50,8 @@ class YamlReader {
   bool IsList(const std::string& key) const;
   /// A sequence of strings.
   std::vector<std::string> StringList(const std::string& key, const std::vector<std::string>& fallback);
+  /// A list of exactly `count` strings (e.g. orbit.tle: the two lines of a TLE).
+  std::vector<std::string> Strings(const std::string& key, std::size_t count);
   /// A 3×3 matrix given as three rows, or its diagonal as three numbers.
   std::array<double, 9> Matrix3(const std::string& key, const std::array<double, 9>& fallback);
 
