@@ -5,45 +5,34 @@
 namespace magsim {
 namespace {
 
-class Eq24Allocator final : public Allocator {
+// One allocator per method: a closure over the method's parameter, called through the interface.
+template <class Fn>
+class MethodAllocator final : public Allocator {
  public:
-  explicit Eq24Allocator(double singular_fraction) : singular_fraction_(singular_fraction) {}
+  explicit MethodAllocator(Fn allocate) : allocate_(allocate) {}
   AllocationResult Allocate(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B) const override {
-    return AllocateEq24(T_c, B, singular_fraction_);
+    return allocate_(T_c, B);
   }
 
  private:
-  double singular_fraction_;
+  Fn allocate_;
 };
 
-class LeastSquaresAllocator final : public Allocator {
- public:
-  explicit LeastSquaresAllocator(double regularization) : regularization_(regularization) {}
-  AllocationResult Allocate(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B) const override {
-    return AllocateLeastSquares(T_c, B, regularization_);
-  }
-
- private:
-  double regularization_;
-};
-
-class CrossProductAllocator final : public Allocator {
- public:
-  explicit CrossProductAllocator(const std::array<bool, 3>& rod_axes) : rod_axes_(rod_axes) {}
-  AllocationResult Allocate(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B) const override {
-    return AllocateCrossProduct(T_c, B, rod_axes_);
-  }
-
- private:
-  std::array<bool, 3> rod_axes_;
-};
+template <class F>
+std::unique_ptr<Allocator> Make(F f) {
+  return std::make_unique<MethodAllocator<F>>(f);
+}
 
 }  // namespace
 
 std::unique_ptr<Allocator> MakeAllocatorFromConfig(const AllocationConfig& c, const std::array<bool, 3>& rod_axes) {
-  if (c.method == "eq24") return std::make_unique<Eq24Allocator>(c.singular_fraction);
-  if (c.method == "least_squares") return std::make_unique<LeastSquaresAllocator>(c.regularization);
-  if (c.method == "cross_product") return std::make_unique<CrossProductAllocator>(rod_axes);
+  using V = const Eigen::Vector3d&;
+  const double fraction = c.singular_fraction, regularization = c.regularization;
+  if (c.method == "eq24") return Make([fraction](V T, V B) { return AllocateEq24(T, B, fraction); });
+  if (c.method == "least_squares") {
+    return Make([regularization](V T, V B) { return AllocateLeastSquares(T, B, regularization); });
+  }
+  if (c.method == "cross_product") return Make([rod_axes](V T, V B) { return AllocateCrossProduct(T, B, rod_axes); });
   throw std::invalid_argument("allocation.method = " + c.method + ": unknown");
 }
 

@@ -354,6 +354,20 @@ void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string
 
 }  // namespace
 
+namespace {
+
+// The members of one penalty object: a note when it was not computed, then the five penalties.
+void WritePenaltyMembers(JsonWriter& j, const Penalties& p) {
+  if (!p.available) j.String("note", p.note);
+  j.Number("roll", p.roll);
+  j.Number("yaw", p.yaw);
+  j.Number("roll_yaw", p.roll_yaw);
+  j.Number("dipole_effort", p.dipole_effort);
+  j.Number("dipole_energy", p.dipole_energy);
+}
+
+}  // namespace
+
 void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
   JsonWriter j(out);
   j.BeginObject();
@@ -400,12 +414,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   const Penalties p = ComputePenalties(s);
   j.BeginObject("penalty_percent");
   j.String("definition", "100 (E_dipole - E_igrf) / E_igrf of the applied effort integrals");
-  if (!p.available) j.String("note", p.note);
-  j.Number("roll", p.roll);
-  j.Number("yaw", p.yaw);
-  j.Number("roll_yaw", p.roll_yaw);
-  j.Number("dipole_effort", p.dipole_effort);
-  j.Number("dipole_energy", p.dipole_energy);
+  WritePenaltyMembers(j, p);
   j.EndObject();
   j.BeginObject("penalties");
   j.String("reference", c.penalty_reference);
@@ -414,12 +423,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   for (const auto& [name, lp] : ComputeLoopPenalties(s, c.penalty_reference)) {
     j.BeginObject();
     j.String("name", name);
-    if (!lp.available) j.String("note", lp.note);
-    j.Number("roll", lp.roll);
-    j.Number("yaw", lp.yaw);
-    j.Number("roll_yaw", lp.roll_yaw);
-    j.Number("dipole_effort", lp.dipole_effort);
-    j.Number("dipole_energy", lp.dipole_energy);
+    WritePenaltyMembers(j, lp);
     j.EndObject();
   }
   j.EndArray();
