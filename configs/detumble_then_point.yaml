@@ -52,8 +52,9 @@ actuators:
   rods:
     # (chosen) 30 A·m² per rod: the class of torque rods flown on 50–150 kg satellites (for
     # example ZARM's MT30 series); a spacecraft of 30–40 kg·m² needs tens of A·m² to detumble in hours.
-    # Rods on x and z (today's actuator layout); issue 11 asks for x, y and z, which needs the rod
-    # axes of the sensors issue (not merged into this branch yet).
+    # Rods on x, y and z: B-dot uses all three; the pointing law's Eq. 24 uses x and z (the y rod
+    # stays idle while pointing) and the unloading dipole lies in the x–z plane.
+    axes: [x, y, z]
     max_dipole_Am2: 30
   # (chosen) a small momentum wheel: 20 mN·m, 4 N·m·s.
   wheel: {max_torque_Nm: 0.02, max_momentum_Nms: 4}
@@ -69,12 +70,12 @@ disturbances:
 field:
   truth: {model: IGRF12, kind: reference}
 
-# Issue 11 asks for dipole / igrf / mag; the magnetometer-allocation loop (mag) needs the sensors
-# issue, so the third loop is the ideal one for now.
+# Every loop's B-dot reads its magnetometer (ideal here: no sensors section); mag also allocates
+# with the reading instead of a model.
 loops:
-  - {name: ideal, actuation: ideal}
   - {name: dipole, actuation: allocation, model: {model: IGRF12, kind: dipole}}
   - {name: igrf, actuation: allocation, model: {model: IGRF12, kind: reference}}
+  - {name: mag, actuation: allocation, field: magnetometer}
 
 output:
   log_interval_s: 10
