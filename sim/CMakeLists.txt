@@ -6,6 +6,9 @@ add_library(magsim_sim
   scenario_config.cpp
   field_source.cpp
   orbit_source.cpp
+  loop_environment.cpp
+  loop_metrics.cpp
+  loop_stages.cpp
   closed_loop.cpp
   general_format.cpp
   run_outputs.cpp
@@ -19,7 +22,7 @@ add_library(magsim_sim
   orbit_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control CLI11::CLI11 yaml-cpp)
+target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control magsim_sensors CLI11::CLI11 yaml-cpp)
 
 add_executable(magsim main.cpp)
 target_link_libraries(magsim PRIVATE magsim_sim)

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "control/allocation.hpp"
+#include <cstdint>
+
+#include "control/allocator.hpp"
 #include "control/pd_controller.hpp"
 #include "dynamics/actuators.hpp"
 #include "dynamics/keplerian.hpp"
@@ -15,6 +17,7 @@
 #include "dynamics/tle.hpp"
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/time.hpp"
+#include "sensors/loop_sensors.hpp"
 
 namespace magsim {
 
@@ -58,12 +61,6 @@ struct AttitudeCommand {               // one entry of `commands`
   std::array<double, 3> angles_rad{0, 0, 0};  ///< roll, pitch, yaw of B relative to O [rad]
 };
 
-struct AllocationConfig {              // section `allocation`
-  std::string method{"eq24"};          ///< eq24 | least_squares
-  double singular_fraction{kDefaultSingularFraction};      ///< eq24: |B_y| below this fraction of |B| is near-singular [-]
-  double regularization{1e-6};         ///< least_squares: λ = regularization·|B|² [-]
-};
-
 struct DisturbanceConfig {             // section `disturbances`
   bool gravity_gradient{false};
   std::array<double, 3> residual_dipole_Am2{0, 0, 0};  ///< body-fixed residual dipole [A·m²]
@@ -82,6 +79,7 @@ struct LoopConfig {                    // one entry of `loops`
   std::string name;
   bool ideal{false};                   ///< actuation: ideal (T_c applied directly) or allocation
   FieldSpec model;                     ///< the on-board model used by the allocation
+  bool field_from_magnetometer{false}; ///< `field: magnetometer`: allocate with the reading, not the model
 };
 
 struct MetricsConfig {                 // section `metrics`
@@ -101,20 +99,27 @@ struct ScenarioConfig {
   SpacecraftConfig spacecraft;
   ControllerConfig controller;
   std::vector<AttitudeCommand> commands;
-  ActuatorLimits actuators;            ///< section `actuators` (rods.max_dipole_Am2, wheel.*)
-  AllocationConfig allocation;
+  ActuatorLimits actuators;            ///< section `actuators` (rods.*, wheel.*)
+  AllocationConfig allocation;         ///< section `allocation` (control/allocator.hpp)
+  SensorsConfig sensors;               ///< section `sensors` (sensors/loop_sensors.hpp)
+  std::uint64_t seed{0};               ///< `seed`: run seed of every noise stream
   DisturbanceConfig disturbances;
   FieldSpec truth;                     ///< field.truth: the "real" field of the simulation
   std::string data_dir;                ///< field.data_dir
   bool allow_outside_validity{false};  ///< field.allow_outside_validity
   std::vector<LoopConfig> loops;
   MetricsConfig metrics;
+  std::string penalty_reference{"igrf"};  ///< penalty.reference: the loop the others are compared with
 
   /// Integration steps in the run, per control sample and per log sample: exact 64-bit integers
   /// (at most 2^53, checked on load; −1 for a value that is not a whole multiple of step_s).
   long long StepCount() const;
   long long StepsPerControlSample() const;
   long long StepsPerLogSample() const;
+  /// True when the run models sensors or non-default rods (a magnetometer error, attitude noise, a
+  /// `field: magnetometer` loop, rod axes other than x, z, quantization or duty cycling): the loop
+  /// logs then carry the sensor columns. Otherwise the logs keep the paper configuration's columns.
+  bool SensorColumns() const;
 };
 
 /// Loads and validates `path` with `--set` overrides applied first. Throws InputError.

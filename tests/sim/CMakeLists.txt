@@ -25,6 +25,7 @@ if(MAGSIM_NO_MATPLOTLIB EQUAL 0)
 else()
   message(STATUS "python3-matplotlib not found: the plot_run_script test is skipped")
 endif()
+magsim_add_test(sensors_loop_test sensors_loop_test.cpp LIBS magsim_sim)
 magsim_add_test(orbit_cli_test orbit_cli_test.cpp LIBS magsim_fieldmodels)
 add_dependencies(orbit_cli_test magsim)  # runs the built binary
 magsim_add_test(output_directory_test output_directory_test.cpp LIBS magsim_sim)
