@@ -139,7 +139,9 @@ void AddRunSubcommand(CLI::App& app) {
       "Writes <loop>.csv logs (a row every output.log_interval_s, numbers with output.log_digits\n"
       "significant digits: 9 by default, 17 = lossless), summary.json and summary.csv. Each file\n"
       "appears only when complete. The penalty is 100 (E_dipole - E_igrf) / E_igrf.\n"
-      "Ctrl-C stops a run cleanly: nothing is written and the exit status is 130.");
+      "Ctrl-C stops a run cleanly: nothing is written and the exit status is 130.\n"
+      "Every key has a documented range (README, Configuration). A bad or duplicate key exits with\n"
+      "status 2 and names file:line:column (or the --set flag), the key and the rule.");
   cmd->callback([o] {
     InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/interrupt.hpp)
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
