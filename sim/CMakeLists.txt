@@ -5,6 +5,7 @@ add_library(magsim_sim
   field_command.cpp
   scenario_config.cpp
   field_source.cpp
+  orbit_source.cpp
   closed_loop.cpp
   general_format.cpp
   run_outputs.cpp
@@ -12,7 +13,10 @@ add_library(magsim_sim
   thread_placement.cpp
   progress.cpp
   interrupt.cpp
+  signal_cleanup.cpp
+  output_directory.cpp
   run_command.cpp
+  orbit_command.cpp
 )
 target_include_directories(magsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(magsim_sim PUBLIC magsim_fieldmodels magsim_dynamics magsim_control CLI11::CLI11 yaml-cpp)

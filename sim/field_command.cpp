@@ -15,6 +15,7 @@
 #include "fieldmodels/model_catalog.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/general_format.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/studies/truncation_error.hpp"
 
 namespace magsim {
@@ -284,6 +285,9 @@ void AddFieldSubcommand(CLI::App& app) {
                   "--recommend-degree: sample step [s] (10; at most 1e6 samples over --orbits)")
       ->needs(rec);
   cmd->callback([options, recommend, recommend_flag] {
+    // Ctrl-C ends the command at once (it may be blocked reading stdin) and removes the temporary
+    // of --output first.
+    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
     if (*recommend_flag) {
       recommend->model = options->model;
       recommend->data_dir = options->data_dir;
