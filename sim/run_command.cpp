@@ -163,7 +163,9 @@ void AddRunSubcommand(CLI::App& app) {
       "scale_factor, resolution_nT, range_nT, rod_coupling_nT_per_Am2}, sensors.attitude.noise_deg,\n"
       "seed; rods: actuators.rods.{axes, max_dipole_Am2, resolution_Am2, duty_cycle}; allocation.method\n"
       "eq24 | least_squares | cross_product; a loop {name, actuation: allocation, field: magnetometer}.\n"
-      "Ctrl-C stops a run cleanly: nothing is written and the exit status is 130.");
+      "Ctrl-C stops a run cleanly: nothing is written and the exit status is 130.\n"
+      "Every key has a documented range (README, Configuration). A bad or duplicate key exits with\n"
+      "status 2 and names file:line:column (or the --set flag), the key and the rule.");
   cmd->callback([o] {
     InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/interrupt.hpp)
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
