@@ -2,6 +2,10 @@
 add_library(magsim_dynamics
   attitude.cpp
   orbit.cpp
+  tle.cpp
+  sgp4.cpp
+  keplerian.cpp
+  orbit_propagator.cpp
   rigid_body.cpp
   gravity_gradient.cpp
   actuators.cpp
