@@ -10,7 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-30}
 build=${MAGSIM_SANITIZE_BUILD_DIR:-$root/build-sanitize}
-targets=${MAGSIM_FUZZ_TARGETS:-fuzz_shc fuzz_cof fuzz_field_csv fuzz_scenario_yaml fuzz_campaign_spec fuzz_journal fuzz_runs_csv}
+targets=${MAGSIM_FUZZ_TARGETS:-fuzz_shc fuzz_cof fuzz_field_csv fuzz_scenario_yaml fuzz_campaign_spec fuzz_journal fuzz_runs_csv tle_fuzz}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 if [ ! -f "$build/CMakeCache.txt" ]; then

@@ -15,6 +15,7 @@
 #include "fieldmodels/time.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/general_format.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/orbit_source.hpp"
 #include "sim/scenario_config.hpp"
 
@@ -75,6 +76,8 @@ void AddOrbitSubcommand(CLI::App& app) {
       "Columns: time_s, utc, position [km] and velocity [km/s] in the inertial frame I (for a TLE: TEME)\n"
       "and in the Earth-fixed frame E (one GMST rotation), WGS-84 latitude/longitude [deg], height [km].");
   cmd->callback([o] {
+    // Computes before it writes: Ctrl-C ends it at once, removing the --output temporary first.
+    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
     const ScenarioConfig c = LoadScenarioConfig(o->config, o->sets);
     double interval_s = o->interval_s;
     if (interval_s == 0.0) interval_s = c.log_interval_s > 0.0 ? c.log_interval_s : c.step_s;

@@ -1,9 +1,8 @@
 // libFuzzer target for the TLE catalogue parser (dynamics/tle.*): any byte string must either parse
 // or throw InputError, never crash, hang or read out of bounds; a parsed near-Earth set must give
 // SGP4 states or error codes, never throw from Propagate.
-// Build: tests/fuzz/CMakeLists.txt (harden-ci's pattern) needs `magsim_add_fuzzer(tle_fuzz LIBS magsim_dynamics)`;
-// the seed corpus is corpus/tle_fuzz/. Run by hand so far: clang++ -fsanitize=fuzzer,address,undefined,
-// 381 188 inputs in 60 s from the seed, no finding.
+// Built by tests/fuzz/CMakeLists.txt (MAGSIM_FUZZ=ON) and run by scripts/fuzz.sh; the seed corpus is
+// corpus/tle_fuzz/.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
