@@ -12,7 +12,7 @@ seconds=${1:-30}
 build=${MAGSIM_SANITIZE_BUILD_DIR:-$root/build-sanitize}
 targets=${MAGSIM_FUZZ_TARGETS:-fuzz_shc fuzz_cof fuzz_field_csv fuzz_scenario_yaml fuzz_campaign_spec fuzz_journal fuzz_runs_csv tle_fuzz}
 launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); export CCACHE_BASEDIR=$root; fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_COMPILER=clang++ \
     -DMAGSIM_SANITIZE=ON -DMAGSIM_FUZZ=ON -DMAGSIM_WITH_MPI=OFF -DMAGSIM_BUILD_BENCH=OFF "${launcher[@]}"

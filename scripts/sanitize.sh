@@ -10,7 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MAGSIM_SANITIZE_BUILD_DIR:-$root/build-sanitize}
 launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); export CCACHE_BASEDIR=$root; fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_COMPILER=clang++ \
   -DMAGSIM_SANITIZE=ON -DMAGSIM_FUZZ=ON -DMAGSIM_WITH_MPI=OFF -DMAGSIM_BUILD_BENCH=OFF "${launcher[@]}"
 cmake --build "$build" -j"$(nproc)"
