@@ -406,6 +406,22 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   std::string identity = "magsim-mc-v1\n" + text + "\n--base--\n" + ReadFileText(spec.base_path) + "\n--runs--\n" +
                          std::to_string(spec.runs) + "\n--set--\n";
   for (const auto& o : cli_overrides) identity += o + "\n";
+  // The TLE files the runs read belong to the campaign too: an edited file must not be resumed
+  // or merged into rows flown from its old contents.
+  std::set<std::string> tle_files;
+  if (!base_config.orbit.tle_file.empty()) tle_files.insert(base_config.orbit.tle_file);
+  const std::string tle_key = "orbit.tle_file=";
+  for (const Dispersion& d : spec.dispersions) {
+    for (const ChoiceValue& v : d.values) {
+      for (const std::string& o : v.overrides) {
+        if (o.rfind(tle_key, 0) != 0) continue;
+        std::string file = o.substr(tle_key.size());
+        if (file.size() >= 2 && (file.front() == '\'' || file.front() == '"')) file = file.substr(1, file.size() - 2);
+        if (fs::path(file).is_absolute()) tle_files.insert(file);
+      }
+    }
+  }
+  for (const std::string& file : tle_files) identity += "--tle " + file + "--\n" + ReadFileText(file) + "\n";
   spec.fingerprint = HashHex(identity);
   return spec;
 }

@@ -23,6 +23,7 @@
 #include "sim/montecarlo/run_row.hpp"
 #include "sim/montecarlo/sampling.hpp"
 #include "sim/montecarlo/statistics.hpp"
+#include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim::mc {
 namespace {
@@ -354,6 +355,31 @@ TEST(MonteCarloSampling, SeedsAreDistinctAndFixed) {
   EXPECT_EQ(RunSeed(7, 0), RunSeed(7, 0));
   EXPECT_NE(RunSeed(7, 0), RunSeed(7, 1));
   EXPECT_NE(RunSeed(7, 0), RunSeed(8, 0));
+}
+
+
+// The TLE file a campaign flies is part of the campaign's identity. Truth: the fingerprint's
+// contract (campaign_spec.hpp: everything that determines the rows): editing the file must change
+// the fingerprint, so that --resume and merge refuse rows flown from its old contents; an
+// untouched copy must not.
+TEST(MonteCarloTle, EditingTheTleFileChangesTheFingerprint) {
+  const magsim_test::TempDir dir;
+  const std::string configs = std::string(MAGSIM_SOURCE_DIR) + "/configs/";
+  for (const char* name : {"mc_tle.yaml", "paper_maneuver.yaml", "leo_sample.tle"}) {
+    fs::copy_file(configs + name, dir.path() / name);
+  }
+  const std::string spec_path = (dir.path() / "mc_tle.yaml").string();
+  const std::string before = LoadCampaignSpec(spec_path).fingerprint;
+  EXPECT_EQ(LoadCampaignSpec(spec_path).fingerprint, before);  // deterministic
+  // A different element set under the same names: the mean motion of DELTA 1 DEB (line 2, columns
+  // 53-63) 15.56387291 → 15.56387292, with the checksum digit (column 69) raised by 1 to stay valid.
+  std::string tle = magsim_test::ReadText((dir.path() / "leo_sample.tle").string());
+  const std::string old_line = "2 06251  58.0579  54.0425 0030035 139.1568 221.1854 15.56387291  6774";
+  const std::string new_line = "2 06251  58.0579  54.0425 0030035 139.1568 221.1854 15.56387292  6775";
+  ASSERT_NE(tle.find(old_line), std::string::npos);
+  tle.replace(tle.find(old_line), old_line.size(), new_line);
+  magsim_test::WriteText((dir.path() / "leo_sample.tle").string(), tle);
+  EXPECT_NE(LoadCampaignSpec(spec_path).fingerprint, before);
 }
 
 }  // namespace
