@@ -28,23 +28,23 @@ class ActuatorStage {
   virtual ~ActuatorStage() = default;
   /// step_in_period: 0 at a control sample, then 1 … R−1. wheel_momentum_Nms: h_w now [N·m·s].
   virtual ActuatorOutput Apply(const ActuatorCommand& command, double wheel_momentum_Nms,
-                               const Eigen::Vector3d& B_true_B_T, int step_in_period) const = 0;
+                               const Eigen::Vector3d& B_true_B_T, long long step_in_period) const = 0;
 };
 
 class IdealActuators final : public ActuatorStage {
  public:
   ActuatorOutput Apply(const ActuatorCommand& command, double wheel_momentum_Nms, const Eigen::Vector3d& B_true_B_T,
-                       int step_in_period) const override;
+                       long long step_in_period) const override;
 };
 
 class RodWheelActuators final : public ActuatorStage {
  public:
   /// Throws InputError for bad limits (CheckActuatorLimits). steps_per_period = R ≥ 1.
-  RodWheelActuators(const ActuatorLimits& limits, int steps_per_period);
+  RodWheelActuators(const ActuatorLimits& limits, long long steps_per_period);
   ActuatorOutput Apply(const ActuatorCommand& command, double wheel_momentum_Nms, const Eigen::Vector3d& B_true_B_T,
-                       int step_in_period) const override;
+                       long long step_in_period) const override;
   /// Fraction of step `step_in_period` during which the rods are on [-].
-  double OnFraction(int step_in_period) const;
+  double OnFraction(long long step_in_period) const;
   /// True when the rods are off at the control sampling instant (duty < 1): the magnetometer, which
   /// samples at the end of the off window, then sees no rod field.
   bool OffWhenSampling() const { return limits_.rod_duty_cycle < 1.0; }

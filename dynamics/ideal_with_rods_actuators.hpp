@@ -13,9 +13,9 @@ namespace magsim {
 class IdealWithRodsActuators final : public ActuatorStage {
  public:
   /// Throws InputError for bad limits (CheckActuatorLimits). steps_per_period = R ≥ 1.
-  IdealWithRodsActuators(const ActuatorLimits& limits, int steps_per_period) : rods_(limits, steps_per_period) {}
+  IdealWithRodsActuators(const ActuatorLimits& limits, long long steps_per_period) : rods_(limits, steps_per_period) {}
   ActuatorOutput Apply(const ActuatorCommand& command, double wheel_momentum_Nms, const Eigen::Vector3d& B_true_B_T,
-                       int step_in_period) const override {
+                       long long step_in_period) const override {
     if (command.m_cmd_B_Am2.isZero(0.0)) return ideal_.Apply(command, wheel_momentum_Nms, B_true_B_T, step_in_period);
     return rods_.Apply({Eigen::Vector3d::Zero(), command.m_cmd_B_Am2, 0.0}, wheel_momentum_Nms, B_true_B_T,
                        step_in_period);

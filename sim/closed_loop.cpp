@@ -16,15 +16,6 @@ namespace {
 
 Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-// A loop whose numbers stop being finite stops there, before the non-finite values reach its log or
-// its metrics: what it wrote and summed so far stays finite, and its status says why it stopped.
-void StopNonFinite(Loop& L, double t_s, const std::string& what) {
-  L.alive = false;
-  L.metrics.metrics.status = "non_finite";
-  L.metrics.metrics.message = what + " became non-finite at t = " + std::to_string(t_s) +
-                              " s; the loop stopped there and its metrics cover the run up to that step";
-}
-
 struct CommandSchedule {
   const std::vector<AttitudeCommand>& commands;
   // Active command at step time t (the last entry whose time ≤ t; before the first, the first).
@@ -48,6 +39,15 @@ struct Disturbances {
     return T_ext_B;
   }
 };
+
+// A loop whose numbers stop being finite stops there, before the non-finite values reach its log or
+// its metrics: what it wrote and summed so far stays finite, and its status says why it stopped.
+void StopNonFinite(Loop& L, double t_s, const std::string& what) {
+  L.alive = false;
+  L.metrics.metrics.status = "non_finite";
+  L.metrics.metrics.message = what + " became non-finite at t = " + std::to_string(t_s) +
+                              " s; the loop stopped there and its metrics cover the run up to that step";
+}
 
 // Everything a run builds before its first step; each part validates itself (InputError).
 struct ClosedLoopSetup {
@@ -105,7 +105,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
 
   for (long long k = 0; k <= steps; ++k) {
     const bool last = k == steps;
-    const int step_in_period = static_cast<int>(k % control_ratio);
+    const long long step_in_period = k % control_ratio;
     const bool control_sample = step_in_period == 0;
     env.Update(k, control_sample);  // environment: orbit, Earth rotation, truth and model fields
     const double t = env.time_s();

@@ -32,7 +32,7 @@ void AddFlightModes(const ScenarioConfig& c, std::size_t index, double bdot_gain
   const FlightModesConfig& f = c.flight;
   std::vector<ModeSpec> modes = f.modes;
   if (modes.empty()) modes.push_back(ModeSpec{"pd", ModeLaw::kPd});  // only `unloading`: one pd mode
-  const int control_ratio = static_cast<int>(c.StepsPerControlSample());  // the actuator stage counts in int
+  const long long control_ratio = c.StepsPerControlSample();
   const double period_s = c.step_s * static_cast<double>(control_ratio);
   // The B-dot law commands within the loop's rods (actuators.rods: axes and per-axis limits).
   RodSet rods;

@@ -52,8 +52,8 @@ class MetricsRecorder {
   /// whether it is outside the settling band.
   Eigen::Vector3d ObserveAttitude(double t_s, const Eigen::Vector3d& command_rad, const Eigen::Vector3d& attitude_rad);
   /// One step of length dt_s [s] with the law's torque demand and what the actuators delivered.
-  /// The sums are formed first and committed only when finite (a huge finite dipole can overflow
-  /// m·m); false: nothing was committed, the caller stops the loop.
+  /// The new sums are committed only when all are finite (a huge finite dipole can overflow m·m);
+  /// returns false, changing nothing, otherwise.
   bool Accumulate(const Eigen::Vector3d& T_c_B_Nm, const ActuatorOutput& out, bool near_singular, double dt_s);
   /// At the last step (t = duration): the final true attitude and error [rad].
   void RecordFinal(const Eigen::Vector3d& attitude_rad, const Eigen::Vector3d& error_rad);

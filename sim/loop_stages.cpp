@@ -34,7 +34,7 @@ std::unique_ptr<PdAttitudeLaw> MakePdAttitudeLaw(const ScenarioConfig& c) {
 Loop MakeLoopFromConfig(const ScenarioConfig& c, std::size_t index, LoopEnvironment& environment,
                         const RigidBodyState& initial_body) {
   const LoopConfig& lc = c.loops[index];
-  const int control_ratio = static_cast<int>(c.StepsPerControlSample());  // the actuator stage counts in int
+  const long long control_ratio = c.StepsPerControlSample();
   Loop L;
   L.metrics = MetricsRecorder(c.metrics.settling_band_rad, c.metrics.convergence_tolerance_rad);
   L.metrics.metrics.name = lc.name;

@@ -186,8 +186,9 @@ void AddRunSubcommand(CLI::App& app) {
       "{rate_below_deg_s, for_s, frame: inertial|orbital}, max_duration_s}, flown in order by every loop;\n"
       "`bdot:` {variant: classic|normalized|bang_bang, gain: number|avanzini_giulietti}; `unloading:`\n"
       "{gain_per_s, target_momentum_Nms} adds the cross-product dumping dipole in pd modes. With modes the\n"
-      "logs gain a `mode` column and summary.json per-loop `modes` and `detumble_time_s`.");
-
+      "logs gain a `mode` column and summary.json per-loop `modes` and `detumble_time_s`.\n"
+      "Every key has a documented range (README, Configuration). A bad or duplicate key exits with\n"
+      "status 2 and names file:line:column (or the --set flag), the key and the rule.");
   cmd->callback([o] {
     InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/interrupt.hpp)
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
