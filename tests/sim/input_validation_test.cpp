@@ -289,7 +289,8 @@ TEST(FiniteOutputs, NonFiniteOrHugeScenarioNumbersAreRefusedAtTheKey) {
            {"controller.yaw.D_s=.inf", "controller.yaw.D_s = .inf: must be within [0, 1e6] s"},
            {"controller.pitch.N_rad_s=1e7", "controller.pitch.N_rad_s = 1e7: must be within (0, 1e6] rad/s"},
            {"spacecraft.inertia_scale=1e300", "spacecraft.inertia_scale = 1e300: must be within (0, 1000]"}}) {
-    EXPECT_EQ(ErrorOf([&] { LoadScenarioConfig(kPaperConfig, {set}); }), "--set " + set + ": " + rule);
+    const std::string flag = set;  // clang 14 cannot capture a structured binding in a lambda
+    EXPECT_EQ(ErrorOf([&] { LoadScenarioConfig(kPaperConfig, {flag}); }), "--set " + set + ": " + rule);
   }
 }
 
