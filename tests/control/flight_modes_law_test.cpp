@@ -55,7 +55,9 @@ TEST(FlightModesLaw, BdotAsksNoTorqueThenPdRestartsAtTheSwitch) {
         EXPECT_EQ(out.T_c_B_Nm, Eigen::Vector3d::Zero()) << j;
         EXPECT_TRUE(out.has_direct_dipole);
         EXPECT_EQ(out.m_direct_B_Am2, expected.m_B_Am2) << j;
-        if (j == 0) EXPECT_EQ(out.m_direct_B_Am2, Eigen::Vector3d::Zero());  // no previous reading
+        if (j == 0) {
+          EXPECT_EQ(out.m_direct_B_Am2, Eigen::Vector3d::Zero());  // no previous reading
+        }
       } else {
         if (j == 20) fresh = std::make_unique<PdAttitudeLaw>(kGains, kPeriod, on_measurement, attitude);
         const LawOutput expected = fresh->Sample(Sample(rate, b, attitude), command, j * kPeriod);
