@@ -22,5 +22,6 @@ add_library(magsim_studies
   truncation.cpp
   degree_cost.cpp
   detumble_gain.cpp
+  sensor_sweep.cpp
 )
-target_link_libraries(magsim_studies PUBLIC magsim_orbit_sampling magsim_sim)
+target_link_libraries(magsim_studies PUBLIC magsim_orbit_sampling magsim_sim magsim_montecarlo)  # sensor_sweep: mc::Describe

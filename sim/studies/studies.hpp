@@ -16,6 +16,7 @@ struct StudyRun {
   YamlReader& config;   ///< the document root (`study` already read)
   StudyOutput& output;
   JsonWriter& results;  ///< inside the "results" object
+  int threads{0};       ///< `--threads` for studies that fly independent runs (0: all cores); results never depend on it
 };
 
 void RunTable2Verification(StudyRun& run);   // paper Table 2
@@ -28,6 +29,7 @@ void RunManeuver(StudyRun& run);             // paper Figs. 15-16
 void RunTruncation(StudyRun& run);           // Filipski & Varatharajoo, Figs. 3-8
 void RunDegreeCost(StudyRun& run);           // accuracy vs evaluation time, degrees 1-13
 void RunDetumbleGain(StudyRun& run);         // B-dot detumble time vs gain (issue 11)
+void RunSensorSweep(StudyRun& run);          // model or magnetometer: one sensor error at a time (issue 10)
 
 struct StudyEntry {
   std::string_view name;      ///< the `study:` value and the configs/studies/<name>.yaml stem

@@ -13,7 +13,7 @@
 namespace magsim {
 
 StudyRunResult RunStudy(const std::string& config_path, const std::vector<std::string>& set_flags,
-                        const std::string& output_dir) {
+                        const std::string& output_dir, int threads) {
   const auto start = std::chrono::steady_clock::now();
   auto source = std::make_shared<YamlSource>();
   const YAML::Node root = LoadYamlWithOverrides(config_path, set_flags, *source);
@@ -39,7 +39,7 @@ StudyRunResult RunStudy(const std::string& config_path, const std::vector<std::s
   resolved << root;
   json.String("resolved_config_yaml", resolved.c_str());
   json.BeginObject("results");
-  StudyRun run{config, output, json};
+  StudyRun run{config, output, json, threads};
   entry->run(run);
   json.EndObject();
   const double wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -61,12 +61,15 @@ void AddStudySubcommand(CLI::App& app) {
     std::string config;
     std::vector<std::string> sets;
     std::string output;
+    int threads{0};
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("study", "Run a study of the papers (configs/studies/*.yaml): CSV tables + summary.json");
   cmd->add_option("config", o->config, "Study YAML file, e.g. configs/studies/inclination_sweep.yaml")->required();
   cmd->add_option("--set", o->sets, "Override a key: --set orbits=2 (repeatable; dotted keys for sections)");
   cmd->add_option("--output", o->output, "Output directory (default results/<study>/)");
+  cmd->add_option("--threads", o->threads, "Threads for the studies that fly many runs (sensor_sweep; default: all cores; the files do not depend on it)")
+      ->check(CLI::Range(0, 1024));
   std::string list;
   for (const StudyEntry& e : StudyRegistry()) list += "  " + std::string(e.name) + " — " + std::string(e.reproduces) + "\n";
   cmd->footer("Studies (the `study:` key of the file):\n" + list +
@@ -75,7 +78,7 @@ void AddStudySubcommand(CLI::App& app) {
   cmd->callback([o] {
     // The study computes in memory and writes only at the end: Ctrl-C may end it at once.
     InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
-    const StudyRunResult r = RunStudy(o->config, o->sets, o->output);
+    const StudyRunResult r = RunStudy(o->config, o->sets, o->output, o->threads);
     std::cout << "magsim study " << r.study << ": " << r.files.size() << " files in " << r.directory << "/ ("
               << r.wall_time_s << " s)\n";
   });

@@ -16,9 +16,11 @@ struct StudyRunResult {
 };
 
 /// Loads the configuration (overrides applied), runs the study and commits its files to
-/// `output_dir` (empty: results/<study>/). Throws InputError on bad input; then nothing is written.
+/// `output_dir` (empty: results/<study>/). `threads` (0: all cores) is used by the studies that fly
+/// independent runs (sensor_sweep); their files do not depend on it. Throws InputError on bad input;
+/// then nothing is written.
 StudyRunResult RunStudy(const std::string& config_path, const std::vector<std::string>& set_flags,
-                        const std::string& output_dir);
+                        const std::string& output_dir, int threads = 0);
 
 void AddStudySubcommand(CLI::App& app);
 

@@ -1,6 +1,7 @@
 #include "study_config.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "fieldmodels/input_error.hpp"
@@ -70,6 +71,27 @@ std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from
   s.Require(steps + 1 <= static_cast<double>(max_count), "step", "gives more than " + std::to_string(max_count) + " values");
   std::vector<double> values;
   for (long long k = 0; k <= static_cast<long long>(steps); ++k) values.push_back(from + static_cast<double>(k) * step);
+  return values;
+}
+
+std::vector<double> ReadNumberList(YamlReader& r, const std::string& key, const std::vector<double>& fallback,
+                                   double lower, double upper, std::size_t max_count) {
+  if (!r.Has(key)) {
+    r.StringList(key, {});  // marks the key as read
+    return fallback;
+  }
+  r.Require(r.IsList(key), key, "must be a list of numbers, e.g. [0, 10, 30]");
+  const std::vector<std::string> items = r.StringList(key, {});
+  r.Require(items.size() <= max_count, key, "has more than " + std::to_string(max_count) + " values");
+  std::vector<double> values;
+  for (const std::string& text : items) {
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    r.Require(ec == std::errc() && end == text.data() + text.size() && std::isfinite(v), key,
+              "must be a list of finite numbers (\"" + text + "\" is not one)");
+    r.Require(v >= lower && v <= upper, key, "every value must be within " + Interval(lower, upper));
+    values.push_back(v);
+  }
   return values;
 }
 

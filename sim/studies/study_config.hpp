@@ -35,6 +35,11 @@ std::shared_ptr<const ModelSet> LoadStudyModels(YamlReader& r, const std::string
 std::vector<double> ReadRange(YamlReader& r, const std::string& key, double from, double to, double step,
                               double lower, double upper, std::size_t max_count = 100000);
 
+/// A list `key: [v1, v2, …]` of finite numbers, each within [lower, upper], at most max_count of
+/// them (an empty list is allowed); `fallback` when the key is absent.
+std::vector<double> ReadNumberList(YamlReader& r, const std::string& key, const std::vector<double>& fallback,
+                                   double lower, double upper, std::size_t max_count);
+
 /// A number within [lower, upper].
 double ReadBounded(YamlReader& r, const std::string& key, double fallback, double lower, double upper);
 

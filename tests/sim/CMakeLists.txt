@@ -34,3 +34,5 @@ add_dependencies(output_directory_test magsim)  # the kill and signal cases run 
 magsim_add_test(input_validation_test input_validation_test.cpp LIBS magsim_montecarlo)
 add_dependencies(input_validation_test magsim)
 magsim_add_test(sensors_loop_test sensors_loop_test.cpp LIBS magsim_sim)
+magsim_add_test(sensor_sweep_study_test sensor_sweep_study_test.cpp LIBS magsim_studies)
+add_dependencies(sensor_sweep_study_test magsim)  # the bad-key cases run the built binary

@@ -1,0 +1,16 @@
+# Model or magnetometer? (issue 10) The paper maneuver with three allocation loops side by side: the
+# scenario's dipole model and IGRF model (both rotated into body axes with the estimated attitude)
+# and `mag`, which allocates with the magnetometer reading. One sensor error is swept at a time, the
+# others ideal; every value is flown with `seeds` noise seeds (the scenario's `seed:`).
+study: sensor_sweep
+scenario: configs/paper_maneuver.yaml   # a `magsim run` scenario with loops named dipole and igrf
+duration_s: 0                           # 0 = the scenario's own (12 000 s)
+orbits:
+  - {name: paper}                       # no inclination_deg: the scenario's orbit (sun-synchronous, 97.40°)
+  - {name: i45, inclination_deg: 45}    # the scenario's orbit, not sun-synchronous, at 45°
+noise_nT: [0, 10, 30, 100, 300, 1000]            # magnetometer white noise, 1σ per axis (mag loop only)
+misalignment_deg: [0, 0.5, 1, 2, 5]              # magnetometer 3-2-1 misalignment (mag loop only) ...
+misalignment_pattern: [1, 1, 1]                  # ... = angle × pattern on (x, y, z): the same angle on all three axes
+attitude_noise_deg: [0, 0.05, 0.1, 0.5, 1]       # attitude knowledge, 1σ per Euler angle (all three loops)
+seeds: 8                                # seeds first_seed … first_seed + seeds − 1 per value
+first_seed: 1
