@@ -11,7 +11,7 @@ if [[ -z "$bin" ]]; then
   bin="${MAGSIM_BUILD_DIR:-$root/build}/sim/magsim"
 fi
 studies=(table2_verification models_along_orbit inclination_sweep altitude_sweep altitude_inclination
-         linear_vs_nonlinear maneuver truncation degree_cost detumble_gain)
+         linear_vs_nonlinear maneuver truncation degree_cost detumble_gain sensor_sweep)
 for s in "${studies[@]}"; do
   "$bin" study "configs/studies/$s.yaml" --output "results/$s"
   /usr/bin/python3 "$root/scripts/plot_study.py" "results/$s" >/dev/null

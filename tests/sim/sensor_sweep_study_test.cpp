@@ -168,4 +168,19 @@ TEST(SensorSweepStudy, ByteIdenticalAcrossThreadCounts) {
   EXPECT_EQ(summary_without_wall_time(dir.File("t1/summary.json")), summary_without_wall_time(dir.File("t3/summary.json")));
 }
 
+// Truth: the exit status a shell gives a job killed by SIGINT (128 + 2) and the directory listing:
+// the study computes in memory and writes only at the end, so a Ctrl-C in mid-sweep (the full
+// default sweep takes several seconds; the signal comes after 1 s) leaves no output directory.
+TEST(SensorSweepStudy, InterruptedSweepWritesNothing) {
+  const TempDir dir;
+  const std::string out = dir.File("new/sweep");
+  const magsim_test::CommandResult r =
+      magsim_test::RunMagsim("study " + ShellQuote(kConfig) + " --set scenario=" + ShellQuote(kScenario) +
+                                 " --threads 2 --output " + ShellQuote(out),
+                             dir, "", "timeout --preserve-status -s INT 1");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("new"))) << "the interrupted study left a directory behind";
+}
+
 }  // namespace
