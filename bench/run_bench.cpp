@@ -16,7 +16,7 @@
 
 #include "sim/closed_loop.hpp"
 #include "sim/general_format.hpp"
-#include "sim/run_command.hpp"
+#include "sim/run_writer.hpp"
 #include "sim/run_outputs.hpp"
 #include "sim/scenario_config.hpp"
 

@@ -20,6 +20,7 @@ add_library(magsim_sim
   interrupt.cpp
   signal_cleanup.cpp
   output_directory.cpp
+  run_writer.cpp
   run_command.cpp
   orbit_command.cpp
 )

@@ -1,35 +1,11 @@
 #pragma once
 /// `magsim run CONFIG.yaml [--set KEY=VALUE]... [--output DIR]`: runs the closed loop, writes
 /// <loop>.csv logs, summary.json and summary.csv into DIR (default results/runs/<config-name>/),
-/// each file atomically, and prints the effort table with the dipole-vs-igrf penalties.
-#include <iosfwd>
-#include <string>
-#include <vector>
-
+/// each file atomically (sim/run_writer.hpp), and prints the effort table with the dipole-vs-igrf
+/// penalties.
 #include <CLI/CLI.hpp>
 
-#include "sim/closed_loop.hpp"
-#include "sim/scenario_config.hpp"
-
 namespace magsim {
-
-struct RunOutputs {
-  std::vector<std::string> files;  ///< written, in order
-  /// Loop logs (files with the loop-log header) of the previous directory that this run did not
-  /// write: left from an earlier run with other loops or logging on. Carried over into the new
-  /// directory (hard links), but worth a warning.
-  std::vector<std::string> stale_logs;
-};
-
-/// Runs `config` and writes its outputs into a staging directory that then replaces `directory` as a
-/// whole (sim/output_directory.hpp); the previous directory's other entries are carried over.
-/// Throws InputError, or Interrupted after SIGINT/SIGTERM (the old directory is then untouched).
-/// `show_progress`: a progress display on stderr once the run has taken more than a second.
-RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs = nullptr,
-                       bool show_progress = false);
-
-/// The terminal effort table (per loop efforts, saturations, convergence, then penalties).
-void PrintEffortTable(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);
 
 void AddRunSubcommand(CLI::App& app);
 

@@ -8,7 +8,7 @@
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
 #include "sim/closed_loop.hpp"
-#include "sim/run_command.hpp"
+#include "sim/run_writer.hpp"
 #include "sim/run_outputs.hpp"
 #include "sim/scenario_config.hpp"
 #include "tests/fieldmodels/test_support.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "sim/interrupt.hpp"
-#include "sim/run_command.hpp"
+#include "sim/run_writer.hpp"
 #include "sim/scenario_config.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 

@@ -17,7 +17,7 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "sim/output_directory.hpp"
-#include "sim/run_command.hpp"
+#include "sim/run_writer.hpp"
 #include "sim/scenario_config.hpp"
 #include "sim/signal_cleanup.hpp"
 #include "tests/fieldmodels/test_support.hpp"
