@@ -5,8 +5,8 @@
 // mode stage.
 #include <benchmark/benchmark.h>
 
-#include "sim/closed_loop.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/engine/scenario_config.hpp"
 
 namespace {
 

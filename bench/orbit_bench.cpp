@@ -10,8 +10,8 @@
 
 #include "dynamics/sgp4.hpp"
 #include "dynamics/tle.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/engine/scenario_config.hpp"
 
 namespace {
 

@@ -14,11 +14,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "sim/closed_loop.hpp"
-#include "sim/general_format.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/run_outputs.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/io/general_format.hpp"
+#include "sim/outputs/run_writer.hpp"
+#include "sim/outputs/run_outputs.hpp"
+#include "sim/engine/scenario_config.hpp"
 
 namespace {
 

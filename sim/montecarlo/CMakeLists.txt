@@ -11,7 +11,7 @@ add_library(magsim_montecarlo
   merge.cpp
   mc_command.cpp
 )
-target_link_libraries(magsim_montecarlo PUBLIC magsim_sim)
+target_link_libraries(magsim_montecarlo PUBLIC magsim_outputs CLI11::CLI11)
 if(MAGSIM_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_sources(magsim_montecarlo PRIVATE mpi_runner.cpp)

@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/interrupt.hpp"
-#include "sim/output_directory.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "sim/io/interrupt.hpp"
+#include "sim/io/output_directory.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"
 

@@ -10,7 +10,7 @@
 
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/journal.hpp"
-#include "sim/progress.hpp"
+#include "sim/io/progress.hpp"
 
 namespace magsim::mc {
 
@@ -69,7 +69,7 @@ class CampaignSession {
 
 /// Runs the session's pending runs on `threads` threads (0 = all hardware threads). Threads take the
 /// next pending index from a shared counter, so long and short runs balance out. After SIGINT or
-/// SIGTERM (sim/interrupt.hpp) no new run starts, and Interrupted is thrown once those under way
+/// SIGTERM (sim/io/interrupt.hpp) no new run starts, and Interrupted is thrown once those under way
 /// are journalled.
 void RunOnThreads(CampaignSession& session, int threads);
 

@@ -6,9 +6,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/general_format.hpp"
-#include "sim/json_writer.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "sim/io/general_format.hpp"
+#include "sim/io/json_writer.hpp"
 #include "sim/montecarlo/run_row.hpp"
 #include "sim/montecarlo/statistics.hpp"
 

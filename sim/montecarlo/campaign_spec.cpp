@@ -10,9 +10,9 @@
 
 #include "dynamics/tle.hpp"
 #include "fieldmodels/input_error.hpp"
-#include "sim/general_format.hpp"
-#include "sim/scenario_config.hpp"
-#include "sim/yaml_reader.hpp"
+#include "sim/io/general_format.hpp"
+#include "sim/engine/scenario_config.hpp"
+#include "sim/io/yaml_reader.hpp"
 
 namespace magsim::mc {
 namespace {

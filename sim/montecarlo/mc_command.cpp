@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/interrupt.hpp"
+#include "sim/io/interrupt.hpp"
 #include "sim/montecarlo/campaign.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/merge.hpp"

@@ -6,7 +6,7 @@
 #include <map>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/output_directory.hpp"
+#include "sim/io/output_directory.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"
 
@@ -75,7 +75,7 @@ void MergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
     throw InputError("mc merge: the inputs hold " + std::to_string(rows.size()) + " of " + std::to_string(info.runs) +
                      " runs (first missing: run " + std::to_string(first_missing) + "); merge every shard");
   }
-  // The merged files replace the output directory as a whole (sim/output_directory.hpp).
+  // The merged files replace the output directory as a whole (sim/io/output_directory.hpp).
   StagedOutputDirectory staged(output);
   WriteCampaignOutputs(info, header, rows, staged.path());
   staged.Commit();

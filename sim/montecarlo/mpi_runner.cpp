@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/interrupt.hpp"
+#include "sim/io/interrupt.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 
 namespace magsim::mc {

@@ -5,12 +5,12 @@
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
-#include "sim/general_format.hpp"
-#include "sim/closed_loop.hpp"
+#include "sim/io/general_format.hpp"
+#include "sim/engine/closed_loop.hpp"
 #include "sim/montecarlo/sampling.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/run_outputs.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/outputs/run_writer.hpp"
+#include "sim/outputs/run_outputs.hpp"
+#include "sim/engine/scenario_config.hpp"
 
 namespace magsim::mc {
 namespace {

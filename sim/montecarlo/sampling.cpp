@@ -5,7 +5,7 @@
 #include <random>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/general_format.hpp"
+#include "sim/io/general_format.hpp"
 
 namespace magsim::mc {
 namespace {

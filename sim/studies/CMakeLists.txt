@@ -23,4 +23,4 @@ add_library(magsim_studies
   degree_cost.cpp
   detumble_gain.cpp
 )
-target_link_libraries(magsim_studies PUBLIC magsim_orbit_sampling magsim_sim)
+target_link_libraries(magsim_studies PUBLIC magsim_orbit_sampling magsim_outputs CLI11::CLI11)

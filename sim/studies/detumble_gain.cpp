@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "fieldmodels/constants.hpp"
-#include "sim/closed_loop.hpp"
+#include "sim/engine/closed_loop.hpp"
 #include "sim/studies/studies.hpp"
 #include "sim/studies/study_config.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "dynamics/attitude.hpp"
 #include "fieldmodels/constants.hpp"
-#include "sim/general_format.hpp"
+#include "sim/io/general_format.hpp"
 #include "sim/studies/studies.hpp"
 #include "sim/studies/study_config.hpp"
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "fieldmodels/constants.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/run_outputs.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/outputs/run_outputs.hpp"
 #include "sim/studies/studies.hpp"
 #include "sim/studies/study_config.hpp"
 

@@ -6,9 +6,9 @@
 #include <span>
 #include <string_view>
 
-#include "sim/json_writer.hpp"
+#include "sim/io/json_writer.hpp"
 #include "sim/studies/study_output.hpp"
-#include "sim/yaml_reader.hpp"
+#include "sim/io/yaml_reader.hpp"
 
 namespace magsim {
 

@@ -7,7 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/interrupt.hpp"
+#include "sim/io/interrupt.hpp"
 #include "sim/studies/studies.hpp"
 
 namespace magsim {

@@ -5,7 +5,7 @@
 
 #include "fieldmodels/input_error.hpp"
 #include "fieldmodels/model_catalog.hpp"
-#include "sim/general_format.hpp"
+#include "sim/io/general_format.hpp"
 
 namespace magsim {
 

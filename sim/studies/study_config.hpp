@@ -7,7 +7,7 @@
 
 #include "fieldmodels/time.hpp"
 #include "sim/studies/orbit_track.hpp"
-#include "sim/yaml_reader.hpp"
+#include "sim/io/yaml_reader.hpp"
 
 namespace magsim {
 

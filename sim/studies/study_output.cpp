@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/general_format.hpp"
-#include "sim/output_directory.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "sim/io/general_format.hpp"
+#include "sim/io/output_directory.hpp"
 
 namespace magsim {
 namespace fs = std::filesystem;
@@ -52,7 +52,7 @@ std::vector<std::string> StudyOutput::FileNames() const {
 
 void StudyOutput::Commit(const std::string& directory) {
   // The files go into a staging directory that replaces `directory` as a whole
-  // (sim/output_directory.hpp): a failed write leaves the old directory as it was.
+  // (sim/io/output_directory.hpp): a failed write leaves the old directory as it was.
   StagedOutputDirectory staged(directory);
   const fs::path stage = staged.path();
   for (const auto& t : tables_) {

@@ -1,7 +1,7 @@
 #pragma once
 /// The files of one `magsim study` run: CSV tables (a header with units, then rows) and summary.json.
 /// Everything is kept in memory until Commit, which writes the files into a staging directory that
-/// then replaces the output directory as a whole (sim/output_directory.hpp), so a failing study
+/// then replaces the output directory as a whole (sim/io/output_directory.hpp), so a failing study
 /// (bad configuration, model outside its validity) leaves no output at all, and a crash or a signal
 /// leaves neither a half-written file nor a directory mixing two runs.
 #include <initializer_list>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/json_writer.hpp"
+#include "sim/io/json_writer.hpp"
 
 namespace magsim {
 

@@ -1,11 +1,11 @@
-// libFuzzer target: the CSV reader of `magsim field` (sim/field_command.hpp) on a degree-2 WMM2015.
+// libFuzzer target: the CSV reader of `magsim field` (sim/cli/field_command.hpp) on a degree-2 WMM2015.
 // The first byte picks the options (geodetic or geocentric, extrapolation allowed or not); the rest
 // is the input CSV. Checked: only InputError is thrown, and every number written is finite (the
 // README's rule "no nan/inf is ever written"), with 11 columns per row.
 #include <cmath>
 #include <sstream>
 
-#include "sim/field_command.hpp"
+#include "sim/cli/field_command.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 #include "tests/fuzz/tiny_models.hpp"
 

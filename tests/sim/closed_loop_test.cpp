@@ -7,10 +7,10 @@
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/run_outputs.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/outputs/run_writer.hpp"
+#include "sim/outputs/run_outputs.hpp"
+#include "sim/engine/scenario_config.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {

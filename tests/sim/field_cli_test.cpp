@@ -1,7 +1,7 @@
 // `magsim field` as a user runs it: the built binary through the shell (std::system), input and
 // output files in a temporary directory.
 //
-// Truth sources: the interface of sim/field_command.hpp (issue 2) and STYLE.md point 8 (errors name
+// Truth sources: the interface of sim/cli/field_command.hpp (issue 2) and STYLE.md point 8 (errors name
 // the input file and line, the CLI exits non-zero, --output is written only when every row is
 // valid); for numbers, a direct library computation along an independent route (spherical
 // components → GeocentricNedFromSpherical, not R_NE · B_E as the command does).

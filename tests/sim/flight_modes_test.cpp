@@ -15,8 +15,8 @@
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/engine/scenario_config.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {

@@ -1,6 +1,6 @@
 // FormatGeneral against the C library: truth is glibc's snprintf("%.*g"), an independent,
 // correctly rounded implementation of the same specification (C17 7.21.6.1, the g conversion).
-#include "sim/general_format.hpp"
+#include "sim/io/general_format.hpp"
 
 #include <gtest/gtest.h>
 

@@ -17,7 +17,7 @@
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/merge.hpp"
 #include "sim/montecarlo/run_row.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/scenario_config.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {

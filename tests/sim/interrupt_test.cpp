@@ -1,4 +1,4 @@
-// Ctrl-C (SIGINT) stops `magsim run` and `magsim mc` cleanly (sim/interrupt.hpp). Truth: the
+// Ctrl-C (SIGINT) stops `magsim run` and `magsim mc` cleanly (sim/io/interrupt.hpp). Truth: the
 // exit status a shell gives a job killed by SIGINT (128 + 2), the directory listing (nothing left
 // of a run that was stopped; a campaign keeps its journal), and the messages the header promises.
 // Its own executable: the interrupt flag is process-wide and cannot be reset.
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/interrupt.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/io/interrupt.hpp"
+#include "sim/outputs/run_writer.hpp"
+#include "sim/engine/scenario_config.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {

@@ -18,9 +18,9 @@
 #include <thread>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/general_format.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/io/general_format.hpp"
+#include "sim/engine/scenario_config.hpp"
 #include "sim/montecarlo/campaign.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/merge.hpp"

@@ -1,5 +1,5 @@
-// Whole-directory replacement, stale temporaries and signals (sim/output_directory.hpp,
-// sim/signal_cleanup.hpp, issue 13 class 7). Truth: directory listings and file contents compared
+// Whole-directory replacement, stale temporaries and signals (sim/io/output_directory.hpp,
+// sim/io/signal_cleanup.hpp, issue 13 class 7). Truth: directory listings and file contents compared
 // with what each side wrote, inode numbers (hard links), and the exit status a shell gives a job
 // killed by a signal (128 + 2, 128 + 15).
 #include <gtest/gtest.h>
@@ -16,10 +16,10 @@
 #include <thread>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/output_directory.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/scenario_config.hpp"
-#include "sim/signal_cleanup.hpp"
+#include "sim/io/output_directory.hpp"
+#include "sim/outputs/run_writer.hpp"
+#include "sim/engine/scenario_config.hpp"
+#include "sim/io/signal_cleanup.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {

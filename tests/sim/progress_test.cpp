@@ -1,4 +1,4 @@
-// The progress display of `magsim run` and `magsim mc` (sim/progress.hpp). Truth: the rules in its
+// The progress display of `magsim run` and `magsim mc` (sim/io/progress.hpp). Truth: the rules in its
 // header — plain lines at every 10 % when stderr is not a terminal (it is a file while captured),
 // nothing at all during the quiet period, a final line only when asked or once started.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <string>
 #include <thread>
 
-#include "sim/progress.hpp"
+#include "sim/io/progress.hpp"
 
 namespace magsim {
 namespace {

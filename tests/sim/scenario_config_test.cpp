@@ -8,7 +8,7 @@
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
-#include "sim/scenario_config.hpp"
+#include "sim/engine/scenario_config.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {

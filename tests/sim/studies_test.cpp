@@ -16,7 +16,7 @@
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
 #include "fieldmodels/model_catalog.hpp"
-#include "sim/field_command.hpp"
+#include "sim/cli/field_command.hpp"
 #include "sim/studies/orbit_track.hpp"
 #include "sim/studies/study_command.hpp"
 #include "sim/studies/truncation_error.hpp"

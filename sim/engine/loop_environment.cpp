@@ -1,0 +1,52 @@
+#include "loop_environment.hpp"
+
+#include <stdexcept>
+
+#include "fieldmodels/frames.hpp"
+#include "fieldmodels/time.hpp"
+#include "sim/engine/orbit_source.hpp"
+
+namespace magsim {
+
+LoopEnvironment::LoopEnvironment(const ScenarioConfig& c)
+    : config_(c), orbit_(MakeOrbitPropagator(c)), truth_(c.truth, c) {
+  models_.reserve(c.loops.size());
+  model_field_I_.reserve(c.loops.size());
+}
+
+const Eigen::Vector3d* LoopEnvironment::ModelField_I(const FieldSpec& spec) {
+  if (spec == config_.truth) return &B_true_I_;
+  std::size_t j = 0;
+  while (j < models_.size() && !(models_[j]->spec() == spec)) ++j;
+  if (j == models_.size()) {
+    if (models_.size() == models_.capacity()) throw std::logic_error("LoopEnvironment: more models than loops");
+    models_.push_back(std::make_unique<FieldSource>(spec, config_));
+    model_field_I_.emplace_back(Eigen::Vector3d::Zero());
+  }
+  return &model_field_I_[j];
+}
+
+const FieldSource& LoopEnvironment::SourceOf(const Eigen::Vector3d* field) const {
+  for (std::size_t j = 0; j < models_.size(); ++j) {
+    if (field == &model_field_I_[j]) return *models_[j];
+  }
+  return truth_;
+}
+
+void LoopEnvironment::Update(long long k, bool control_sample) {
+  const double t = static_cast<double>(k) * config_.step_s;  // integer tick → time, no accumulated sum
+  time_s_ = t;
+  const OrbitState s = orbit_->At(t);
+  sample_.r_I_m = s.r_I_m;
+  sample_.R_OI = R_OI(s.r_I_m, s.v_I_m_s);
+  sample_.R_IE = R_IE(GreenwichMeanSiderealAngle(config_.epoch.PlusSeconds(t)));
+  sample_.r_E_m = sample_.R_IE.transpose() * s.r_I_m;
+  sample_.arg_latitude_rad = s.arg_latitude_rad;
+  B_true_I_ = truth_.Field_I_T(sample_);
+  if (control_sample) {
+    w_OI_O_ = orbit_->AngularVelocity_OI_O(s);
+    for (std::size_t j = 0; j < models_.size(); ++j) model_field_I_[j] = models_[j]->Field_I_T(sample_);
+  }
+}
+
+}  // namespace magsim

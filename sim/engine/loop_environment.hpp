@@ -1,0 +1,58 @@
+#pragma once
+/// The environment stage of the closed loop (ARCHITECTURE.md "environment"): what every loop shares
+/// at a step, computed once per step: the orbit, the Earth rotation (GMST only), the TRUE field in I,
+/// and at control samples the field of every distinct on-board model in I. A loop whose model is the
+/// truth reuses the truth sample. Built in place and never moved or copied: loops hold pointers to
+/// the per-step fields.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dynamics/orbit_propagator.hpp"
+#include "sim/engine/field_source.hpp"
+#include "sim/engine/scenario_config.hpp"
+
+namespace magsim {
+
+class LoopEnvironment {
+ public:
+  /// Throws InputError for an unusable orbit (orbit_source.hpp), a missing model file or a run outside
+  /// the truth's validity.
+  explicit LoopEnvironment(const ScenarioConfig& config);
+  LoopEnvironment(const LoopEnvironment&) = delete;
+  LoopEnvironment& operator=(const LoopEnvironment&) = delete;
+
+  /// The per-step field in I of on-board model `spec`, built once per distinct spec (InputError as
+  /// the constructor). The pointer stays valid for the environment's life.
+  const Eigen::Vector3d* ModelField_I(const FieldSpec& spec);
+  /// The FieldSource behind a pointer returned by ModelField_I.
+  const FieldSource& SourceOf(const Eigen::Vector3d* field) const;
+
+  /// Advances to step k (t = k·step): orbit sample and truth always, models when control_sample.
+  void Update(long long k, bool control_sample);
+
+  OrbitPropagator& orbit() { return *orbit_; }
+  const FieldSource& truth() const { return truth_; }
+  const OrbitSample& sample() const { return sample_; }
+  const Eigen::Vector3d& B_true_I_T() const { return B_true_I_; }
+  /// The orbital frame's rate w_OI_O at the last control sample [rad/s] (the flight modes' orbital
+  /// rate exit, issue 11).
+  const Eigen::Vector3d& w_OI_O_rad_s() const { return w_OI_O_; }
+  double time_s() const { return time_s_; }
+
+ private:
+  const ScenarioConfig& config_;
+  std::unique_ptr<OrbitPropagator> orbit_;  ///< chosen once from orbit.type
+  FieldSource truth_;
+  Eigen::Vector3d B_true_I_{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d w_OI_O_{Eigen::Vector3d::Zero()};
+  // Reserved for one model per loop, so the pointers handed out stay valid.
+  std::vector<std::unique_ptr<FieldSource>> models_;
+  std::vector<Eigen::Vector3d> model_field_I_;
+  OrbitSample sample_;
+  double time_s_{0.0};
+};
+
+}  // namespace magsim
