@@ -24,4 +24,5 @@ add_library(magsim_studies
   detumble_gain.cpp
   sensor_sweep.cpp
 )
-target_link_libraries(magsim_studies PUBLIC magsim_orbit_sampling magsim_sim magsim_montecarlo)  # sensor_sweep: mc::Describe
+# magsim_montecarlo: sensor_sweep summarises its seeds with mc::Describe (sim/montecarlo/statistics.hpp).
+target_link_libraries(magsim_studies PUBLIC magsim_orbit_sampling magsim_outputs magsim_montecarlo CLI11::CLI11)

@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "fieldmodels/constants.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/general_format.hpp"
+#include "sim/engine/closed_loop.hpp"
+#include "sim/io/general_format.hpp"
+#include "sim/io/progress.hpp"
 #include "sim/montecarlo/statistics.hpp"
-#include "sim/progress.hpp"
-#include "sim/run_outputs.hpp"
+#include "sim/outputs/run_outputs.hpp"
 #include "sim/studies/studies.hpp"
 #include "sim/studies/study_config.hpp"
 
