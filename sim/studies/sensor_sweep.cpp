@@ -59,7 +59,7 @@ struct LoopOutcome {
   bool converged{false};
   double effort_roll_Nms{0}, effort_yaw_Nms{0};
   double dipole_effort_Am2s{0};
-  double torque_error_Nms{0};  ///< ∫|τ_applied − T_c| dt (vector norm)
+  double torque_error_Nms{0};  ///< ∫|τ_applied − T_c| dt (vector norm); not finite once a sample was not
   double max_final_error_deg{0};
   double settling_time_s{0};   ///< NaN: never settled
 };
@@ -302,9 +302,10 @@ void RunSensorSweep(StudyRun& run) {
                                 x.swept == 2 ? x.value : 0.0, std::to_string(x.seed)};
     for (const LoopOutcome& l : o.loops) {
       row.insert(row.end(), {l.status, l.converged ? "true" : "false", l.max_final_error_deg, Optional(l.settling_time_s),
-                             l.effort_roll_Nms, l.effort_yaw_Nms, l.dipole_effort_Am2s, l.torque_error_Nms});
+                             l.effort_roll_Nms, l.effort_yaw_Nms, l.dipole_effort_Am2s, Optional(l.torque_error_Nms)});
     }
-    for (const Penalties& p : o.penalties) {  // empty cells: a loop that did not finish (no penalty)
+    // Empty cells: a loop that did not finish (no penalty, no finite torque error) or never settled.
+    for (const Penalties& p : o.penalties) {
       row.insert(row.end(), {Optional(p.roll), Optional(p.yaw), Optional(p.roll_yaw), Optional(p.dipole_effort)});
     }
     table.AddRow(row);

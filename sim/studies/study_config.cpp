@@ -80,8 +80,14 @@ std::vector<double> ReadNumberList(YamlReader& r, const std::string& key, const 
     r.StringList(key, {});  // marks the key as read
     return fallback;
   }
-  r.Require(r.IsList(key), key, "must be a list of numbers, e.g. [0, 10, 30]");
-  const std::vector<std::string> items = r.StringList(key, {});
+  const std::string rule = "must be a list of numbers, e.g. [0, 10, 30]";
+  r.Require(r.IsList(key), key, rule);
+  std::vector<std::string> items;
+  try {
+    items = r.StringList(key, {});
+  } catch (const InputError&) {  // an element that is itself a list or a map
+    r.Fail(key, rule);
+  }
   r.Require(items.size() <= max_count, key, "has more than " + std::to_string(max_count) + " values");
   std::vector<double> values;
   for (const std::string& text : items) {

@@ -57,6 +57,7 @@ TEST(SensorSweepStudy, BadKeysAreLocatedAndWriteNothing) {
       {"study: sensor_sweep\nnoise: [0, 10]\n", ":2:1: noise: unknown key"},
       {"study: sensor_sweep\nnoise_nT: [0, -5]\n", ":2:11: noise_nT = [0, -5]: every value must be within [0, 1e+05]"},
       {"study: sensor_sweep\nnoise_nT: 30\n", ":2:11: noise_nT = 30: must be a list of numbers"},
+      {"study: sensor_sweep\nnoise_nT: [[1], 2]\n", ":2:11: noise_nT = [[1], 2]: must be a list of numbers"},
       {"study: sensor_sweep\nmisalignment_deg: [0, x]\n", ":2:19: misalignment_deg = [0, x]: must be a list of finite numbers (\"x\" is not one)"},
       {"study: sensor_sweep\norbits:\n  - {name: a}\n  - {name: b, inclination_deg: 200}\n",
        ":4:32: orbits[1].inclination_deg = 200: must be within [0, 180]"},
