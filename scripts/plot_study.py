@@ -287,73 +287,59 @@ def sensor_sweep(d, s):
     orbits = s["results"]["orbits"]
     swept = [sw["swept"] for sw in orbits[0]["sweeps"]]
 
-    def grid(title):
-        fig, axes = plt.subplots(len(orbits), len(swept), figsize=(5 * len(swept), 3.8 * len(orbits)), squeeze=False)
-        fig.suptitle(title)
-        return fig, axes
-
-    def xaxis(ax, values, key, o):
-        nonzero = [v for v in values if v > 0]
-        if nonzero:
-            ax.set_xscale("symlog", linthresh=min(nonzero))  # the ideal value 0 stays on the axis
-            ax.set_xlim(-0.2 * min(nonzero), 1.3 * max(nonzero))
-        ax.set_xlabel(SWEEP_LABELS.get(key, key))
-        ax.set_title(f"{o['name']} ({o['inclination_deg']:.1f}°)", fontsize=9)
-
     def value(x):
         return float("nan") if x is None else x
 
-    # Penalty of the dipole and mag loops against igrf: median, p25-p75 band, min-max bars.
-    fig, axes = grid("roll+yaw effort penalty against the igrf loop (median, p25–p75, min–max over the seeds)")
-    for r, o in enumerate(orbits):
-        for c, sw in enumerate(o["sweeps"]):
-            ax = axes[r][c]
-            v = [x["value"] for x in sw["values"]]
-            for loop in ("dipole", "mag"):
-                dist = [x[f"{loop}_vs_igrf"]["roll_yaw_penalty_percent"] for x in sw["values"]]
-                med = [value(q["median"]) for q in dist]
-                ax.plot(v, med, marker="o", color=SWEEP_COLORS[loop], label=loop)
-                ax.fill_between(v, [value(q["p25"]) for q in dist], [value(q["p75"]) for q in dist],
-                                color=SWEEP_COLORS[loop], alpha=0.25)
-                ax.vlines(v, [value(q["min"]) for q in dist], [value(q["max"]) for q in dist], color=SWEEP_COLORS[loop], lw=0.8)
-            ax.axhline(0.0, color="k", lw=0.6)
-            if sw["swept"] == "noise_nT":
-                ax.set_yscale("symlog", linthresh=10.0)  # high noise: penalties of thousands of percent
-            ax.set_ylabel("penalty vs igrf [%]")
-            xaxis(ax, v, sw["swept"], o)
-            ax.legend(fontsize=7)
-    save(fig, d, "sensor_sweep_penalty.png")
+    def panels(title, name, ylabel, draw):
+        """One figure: a row per orbit, a column per swept key; draw(ax, values, sweep) fills a panel."""
+        fig, axes = plt.subplots(len(orbits), len(swept), figsize=(5 * len(swept), 3.8 * len(orbits)), squeeze=False)
+        fig.suptitle(title)
+        for r, o in enumerate(orbits):
+            for c, sw in enumerate(o["sweeps"]):
+                ax = axes[r][c]
+                v = [x["value"] for x in sw["values"]]
+                draw(ax, v, sw)
+                nonzero = [x for x in v if x > 0]
+                if nonzero:
+                    ax.set_xscale("symlog", linthresh=min(nonzero))  # the ideal value 0 stays on the axis
+                    ax.set_xlim(-0.2 * min(nonzero), 1.3 * max(nonzero))
+                ax.set_xlabel(SWEEP_LABELS.get(sw["swept"], sw["swept"]))
+                ax.set_ylabel(ylabel)
+                ax.set_title(f"{o['name']} ({o['inclination_deg']:.1f}°)", fontsize=9)
+                ax.legend(fontsize=7)
+        save(fig, d, name)
 
-    fig, axes = grid("runs converged within the tolerance at the end (%)")
-    for r, o in enumerate(orbits):
-        for c, sw in enumerate(o["sweeps"]):
-            ax = axes[r][c]
-            v = [x["value"] for x in sw["values"]]
-            for k, loop in enumerate(("dipole", "igrf", "mag")):
-                ax.plot(v, [100 * x["converged_fraction"][loop] - 1.5 + 1.5 * k for x in sw["values"]], marker="o",
-                        color=SWEEP_COLORS[loop], label=loop)  # offsets of ±1.5 points keep equal curves visible
-            ax.set_ylim(-5, 105)
-            ax.set_ylabel("converged [%]")
-            xaxis(ax, v, sw["swept"], o)
-            ax.legend(fontsize=7)
-    save(fig, d, "sensor_sweep_convergence.png")
+    def penalty(ax, v, sw):  # median line, p25-p75 band, min-max bars
+        for loop in ("dipole", "mag"):
+            dist = [x[f"{loop}_vs_igrf"]["roll_yaw_penalty_percent"] for x in sw["values"]]
+            ax.plot(v, [value(q["median"]) for q in dist], marker="o", color=SWEEP_COLORS[loop], label=loop)
+            ax.fill_between(v, [value(q["p25"]) for q in dist], [value(q["p75"]) for q in dist],
+                            color=SWEEP_COLORS[loop], alpha=0.25)
+            ax.vlines(v, [value(q["min"]) for q in dist], [value(q["max"]) for q in dist], color=SWEEP_COLORS[loop], lw=0.8)
+        ax.axhline(0.0, color="k", lw=0.6)
+        if sw["swept"] == "noise_nT":
+            ax.set_yscale("symlog", linthresh=10.0)  # high noise: penalties of thousands of percent
 
-    fig, axes = grid("median torque error ∫|τ_applied − T_c| dt: what each loop's allocation failed to deliver")
-    for r, o in enumerate(orbits):
-        for c, sw in enumerate(o["sweeps"]):
-            ax = axes[r][c]
-            v = [x["value"] for x in sw["values"]]
-            for loop in ("dipole", "igrf", "mag"):
-                # round-off zeros (igrf with the exact field, mag with an ideal sensor) sit at the bottom
-                ax.plot(v, [max(value(x["torque_error_Nms_median"][loop]), 1e-6) for x in sw["values"]], marker="o",
-                        color=SWEEP_COLORS[loop], label=loop)
-            ax.set_yscale("log")
-            ax.set_ylim(5e-7, None)
-            ax.set_ylabel("torque error [N·m·s] (floor 1e-6)")
-            xaxis(ax, v, sw["swept"], o)
-            ax.legend(fontsize=7)
-    save(fig, d, "sensor_sweep_torque_error.png")
+    def convergence(ax, v, sw):
+        for k, loop in enumerate(("dipole", "igrf", "mag")):
+            ax.plot(v, [100 * x["converged_fraction"][loop] - 1.5 + 1.5 * k for x in sw["values"]], marker="o",
+                    color=SWEEP_COLORS[loop], label=loop)  # offsets of ±1.5 points keep equal curves visible
+        ax.set_ylim(-5, 105)
 
+    def torque_error(ax, v, sw):
+        for loop in ("dipole", "igrf", "mag"):
+            # round-off zeros (igrf with the exact field, mag with an ideal sensor) sit on the floor
+            ax.plot(v, [max(value(x["torque_error_Nms_median"][loop]), 1e-6) for x in sw["values"]], marker="o",
+                    color=SWEEP_COLORS[loop], label=loop)
+        ax.set_yscale("log")
+        ax.set_ylim(5e-7, None)
+
+    panels("roll+yaw effort penalty against the igrf loop (median, p25–p75, min–max over the seeds)",
+           "sensor_sweep_penalty.png", "penalty vs igrf [%]", penalty)
+    panels("runs converged within the tolerance at the end (%)", "sensor_sweep_convergence.png", "converged [%]",
+           convergence)
+    panels("median torque error ∫|τ_applied − T_c| dt: what each loop's allocation failed to deliver",
+           "sensor_sweep_torque_error.png", "torque error [N·m·s] (floor 1e-6)", torque_error)
 
 PLOTS = {f.__name__: f for f in [table2_verification, models_along_orbit, inclination_sweep, altitude_sweep, altitude_inclination,
                                  linear_vs_nonlinear, maneuver, truncation, degree_cost, detumble_gain,

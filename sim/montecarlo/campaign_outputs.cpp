@@ -89,21 +89,6 @@ std::vector<double> Values(const Table& t, const std::vector<std::size_t>& rows,
   return v;
 }
 
-void WriteDistribution(JsonWriter& j, const std::string& key, const Distribution& d) {
-  j.BeginObject(key)
-      .Integer("count", d.count)
-      .Number("mean", d.mean)
-      .Number("std", d.std_dev)
-      .Number("min", d.min)
-      .Number("p5", d.p5)
-      .Number("p25", d.p25)
-      .Number("median", d.median)
-      .Number("p75", d.p75)
-      .Number("p95", d.p95)
-      .Number("max", d.max)
-      .EndObject();
-}
-
 void WritePenalties(JsonWriter& j, const Table& t, const std::vector<std::size_t>& rows) {
   for (const auto& p : kPenalties) WriteDistribution(j, p, Describe(Values(t, rows, p)));
 }

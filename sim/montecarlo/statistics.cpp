@@ -3,7 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/io/json_writer.hpp"
+
 namespace magsim::mc {
+
+void WriteDistribution(JsonWriter& j, const std::string& key, const Distribution& d) {
+  j.BeginObject(key)
+      .Integer("count", d.count)
+      .Number("mean", d.mean)
+      .Number("std", d.std_dev)
+      .Number("min", d.min)
+      .Number("p5", d.p5)
+      .Number("p25", d.p25)
+      .Number("median", d.median)
+      .Number("p75", d.p75)
+      .Number("p95", d.p95)
+      .Number("max", d.max)
+      .EndObject();
+}
 
 double Quantile(const std::vector<double>& sorted, double q) {
   const double pos = q * static_cast<double>(sorted.size() - 1);

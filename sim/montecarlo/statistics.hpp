@@ -1,6 +1,11 @@
 #pragma once
 /// Distribution summaries of penalty samples: moments, order statistics and a histogram.
+#include <string>
 #include <vector>
+
+namespace magsim {
+class JsonWriter;
+}
 
 namespace magsim::mc {
 
@@ -16,6 +21,10 @@ double Quantile(const std::vector<double>& sorted, double q);
 /// Mean, sample standard deviation (n − 1; 0 for one value) and quantiles. Non-finite values must
 /// have been removed by the caller (it decides what a failed run is).
 Distribution Describe(std::vector<double> values);
+
+/// Writes `key: {count, mean, std, min, p5, p25, median, p75, p95, max}` (NaN as null), as the
+/// summary.json files of `mc` and of the `sensor_sweep` study show a distribution.
+void WriteDistribution(JsonWriter& j, const std::string& key, const Distribution& d);
 
 /// Equal-width bins over [p1, p99] of the values, with the outliers counted below/above the range
 /// (a diverging loop's penalty of thousands of percent would otherwise squash every bin into one).

@@ -171,18 +171,6 @@ std::vector<RunOutcome> FlyAll(const std::vector<SweepOrbit>& orbits, const std:
 
 CsvCell Optional(double v) { return std::isfinite(v) ? CsvCell(v) : CsvCell(""); }
 
-void WriteDistribution(JsonWriter& j, const std::string& key, std::vector<double> values) {
-  const mc::Distribution d = mc::Describe(std::move(values));
-  j.BeginObject(key);
-  j.Integer("count", d.count);
-  j.Number("min", d.min);
-  j.Number("p25", d.p25);
-  j.Number("median", d.median);
-  j.Number("p75", d.p75);
-  j.Number("max", d.max);
-  j.EndObject();
-}
-
 // What the crossings compare, per group (NaN: no run gave the value).
 struct GroupMedians {
   std::array<long long, 3> converged{0, 0, 0};  ///< runs per loop
@@ -210,10 +198,11 @@ GroupMedians WriteGroup(JsonWriter& j, const std::vector<const RunOutcome*>& gro
       dipole_pct.push_back(q.dipole_effort);
     }
     j.BeginObject(p == 0 ? "dipole_vs_igrf" : "mag_vs_igrf");
-    WriteDistribution(j, "roll_yaw_penalty_percent", signed_pct);
-    if (!abs_pct.empty()) g.abs_penalty_percent[p] = mc::Describe(abs_pct).median;
-    WriteDistribution(j, "abs_roll_yaw_penalty_percent", abs_pct);
-    WriteDistribution(j, "dipole_effort_penalty_percent", dipole_pct);
+    const mc::Distribution abs_distribution = mc::Describe(abs_pct);
+    g.abs_penalty_percent[p] = abs_distribution.median;  // NaN when no run gave a penalty
+    mc::WriteDistribution(j, "roll_yaw_penalty_percent", mc::Describe(signed_pct));
+    mc::WriteDistribution(j, "abs_roll_yaw_penalty_percent", abs_distribution);
+    mc::WriteDistribution(j, "dipole_effort_penalty_percent", mc::Describe(dipole_pct));
     j.EndObject();
   }
   j.BeginObject("torque_error_Nms_median");
@@ -222,7 +211,7 @@ GroupMedians WriteGroup(JsonWriter& j, const std::vector<const RunOutcome*>& gro
     for (const RunOutcome* o : group) {
       if (std::isfinite(o->loops[l].torque_error_Nms)) v.push_back(o->loops[l].torque_error_Nms);
     }
-    if (!v.empty()) g.torque_error_Nms[l] = mc::Describe(v).median;
+    g.torque_error_Nms[l] = mc::Describe(v).median;  // NaN when empty
     j.Number(kLoops[l], g.torque_error_Nms[l]);
   }
   j.EndObject();
