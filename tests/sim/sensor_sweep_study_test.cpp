@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/engine/closed_loop.hpp"
+#include "sim/engine/scenario_config.hpp"
 #include "sim/studies/study_command.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
@@ -143,6 +145,23 @@ TEST(SensorSweepStudy, IdealSensorRowsReproduceTheIgrfLoop) {
   EXPECT_EQ(rows[2].at("noise_nT"), "100");
   EXPECT_EQ(rows[3].at("noise_nT"), "100");
   EXPECT_NE(rows[2].at("mag_effort_roll_Nms"), rows[3].at("mag_effort_roll_Nms"));
+}
+
+// Truth (independent run, and the loops' independence stated in closed_loop.hpp: each loop has its
+// own state and reads only the shared truth): the study's dipole and igrf loops with ideal sensors
+// equal those of a plain RunClosedLoop of the unmodified scenario, which also flies the ideal loop and
+// no mag loop.
+TEST(SensorSweepStudy, ModelLoopsEqualAPlainRunOfTheScenario) {
+  const TempDir dir;
+  magsim::RunStudy(kConfig, TinySweep(), dir.File("out"), 2);
+  const auto rows = ReadRows(dir.File("out/sensor_sweep.csv"));
+  const magsim::RunSummary plain = magsim::RunClosedLoop(magsim::LoadScenarioConfig(kScenario, {"duration_s=200"}));
+  for (const magsim::LoopMetrics& m : plain.loops) {
+    if (m.name != "dipole" && m.name != "igrf") continue;
+    EXPECT_EQ(std::stod(rows.at(0).at(m.name + "_effort_roll_Nms")), m.effort_applied_Nms.x()) << m.name;
+    EXPECT_EQ(std::stod(rows.at(0).at(m.name + "_effort_yaw_Nms")), m.effort_applied_Nms.z()) << m.name;
+    EXPECT_EQ(std::stod(rows.at(0).at(m.name + "_dipole_effort_Am2s")), m.dipole_effort_Am2s) << m.name;
+  }
 }
 
 // Truth (invariant): every run depends only on its own configuration and seed, and its results are
