@@ -33,10 +33,17 @@ ActuatorOutput ApplyActuators(const Eigen::Vector3d& m_cmd_B_Am2, double tau_whe
 
   // Rods: one common scale keeps the direction. Dividing each |m_i| by its own limit gives the same
   // double as max|m_i| / limit when the limits are equal (rounding is monotonic).
+  const std::array<double, 3>& limit = limits.max_rod_dipole_Am2;
   double worst_ratio = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    if (limits.rod_axes[static_cast<std::size_t>(i)]) {
-      worst_ratio = std::max(worst_ratio, std::fabs(m_cmd_B_Am2[i]) / limits.max_rod_dipole_Am2[static_cast<std::size_t>(i)]);
+  if (limit[0] == limit[1] && limit[1] == limit[2]) {  // one limit for all rods: one division
+    double worst = 0.0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (limits.rod_axes[a]) worst = std::max(worst, std::fabs(m_cmd_B_Am2[static_cast<int>(a)]));
+    }
+    worst_ratio = worst / limit[0];
+  } else {
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (limits.rod_axes[a]) worst_ratio = std::max(worst_ratio, std::fabs(m_cmd_B_Am2[static_cast<int>(a)]) / limit[a]);
     }
   }
   out.rod_saturated = worst_ratio > 1.0;

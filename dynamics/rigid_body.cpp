@@ -47,15 +47,24 @@ RigidBodyPlant::RigidBodyPlant(const Eigen::Matrix3d& inertia_kgm2) : inertia_kg
     throw InputError("inertia_kgm2: must be positive definite");
   }
   inverse_inertia_1_kgm2_ = llt.solve(Eigen::Matrix3d::Identity());
+  const auto off_diagonal_zero = [](const Eigen::Matrix3d& m) {
+    return m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 0) == 0.0 && m(1, 2) == 0.0 && m(2, 0) == 0.0 && m(2, 1) == 0.0;
+  };
+  principal_axes_ = off_diagonal_zero(inertia_kgm2) && off_diagonal_zero(inverse_inertia_1_kgm2_);
 }
 
 RigidBodyStateVector RigidBodyPlant::Derivative(const RigidBodyStateVector& x, const Eigen::Vector3d& T_ext_B_Nm,
                                                 double tau_wheel_Nm) const {
   const Eigen::Vector3d w_BI_B(x[4], x[5], x[6]);
   const double h_w = x[7];
-  const Eigen::Vector3d H_B = inertia_kgm2_ * w_BI_B + Eigen::Vector3d(0.0, h_w, 0.0);
-  const Eigen::Vector3d w_dot =
-      inverse_inertia_1_kgm2_ * (T_ext_B_Nm + Eigen::Vector3d(0.0, tau_wheel_Nm, 0.0) - w_BI_B.cross(H_B));
+  // The hot path of every run (4 calls per step per loop): in principal axes the two 3×3 products
+  // reduce to their diagonals.
+  const Eigen::Vector3d H_B = principal_axes_
+                                  ? Eigen::Vector3d(inertia_kgm2_.diagonal().cwiseProduct(w_BI_B) + Eigen::Vector3d(0.0, h_w, 0.0))
+                                  : Eigen::Vector3d(inertia_kgm2_ * w_BI_B + Eigen::Vector3d(0.0, h_w, 0.0));
+  const Eigen::Vector3d net_B_Nm = T_ext_B_Nm + Eigen::Vector3d(0.0, tau_wheel_Nm, 0.0) - w_BI_B.cross(H_B);
+  const Eigen::Vector3d w_dot = principal_axes_ ? Eigen::Vector3d(inverse_inertia_1_kgm2_.diagonal().cwiseProduct(net_B_Nm))
+                                                : Eigen::Vector3d(inverse_inertia_1_kgm2_ * net_B_Nm);
   const QuaternionWxyz q_dot = QuaternionDerivative_IB({x[0], x[1], x[2], x[3]}, w_BI_B);
   return {q_dot[0], q_dot[1], q_dot[2], q_dot[3], w_dot.x(), w_dot.y(), w_dot.z(), -tau_wheel_Nm};
 }

@@ -56,6 +56,10 @@ class RigidBodyPlant {
  private:
   Eigen::Matrix3d inertia_kgm2_;
   Eigen::Matrix3d inverse_inertia_1_kgm2_;  ///< I⁻¹, computed once [1/(kg·m²)]
+  /// The inertia given in principal axes (all off-diagonal elements exactly 0, as in every shipped
+  /// configuration): Derivative then skips the products with those zeros. Adding an exact 0 to a
+  /// nonzero double changes nothing, so both paths give the same bits (tested).
+  bool principal_axes_{false};
 };
 
 }  // namespace magsim

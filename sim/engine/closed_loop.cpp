@@ -49,6 +49,13 @@ void StopNonFinite(Loop& L, double t_s, const std::string& what) {
                               " s; the loop stopped there and its metrics cover the run up to that step";
 }
 
+constexpr const char* kNonFiniteOutputs = "the commanded torque or the actuator outputs";
+
+bool FiniteCommandAndOutputs(const LawOutput& law, const ActuatorOutput& out) {
+  return law.T_c_B_Nm.allFinite() && out.tau_B_Nm.allFinite() && out.m_B_Am2.allFinite() &&
+         std::isfinite(out.tau_wheel_Nm);
+}
+
 // Everything a run builds before its first step; each part validates itself (InputError).
 struct ClosedLoopSetup {
   explicit ClosedLoopSetup(const ScenarioConfig& c)
@@ -156,9 +163,10 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
       const ActuatorOutput out =
           L.actuators->Apply({L.law_output.T_c_B_Nm, L.allocation.m_B_Am2, L.allocation.tau_wheel_Nm},
                              L.body.wheel_momentum_Nms, B_true_B, step_in_period);
-      if (!L.law_output.T_c_B_Nm.allFinite() || !out.tau_B_Nm.allFinite() || !out.m_B_Am2.allFinite() ||
-          !std::isfinite(out.tau_wheel_Nm)) {
-        StopNonFinite(L, t, "the commanded torque or the actuator outputs");
+      // Non-finite commands or outputs stop the loop before they reach its log; between log rows the
+      // effort sums below, which add |T_c|, |τ|, |m| and |τ_w|, catch them at no extra cost.
+      if (log_now && !FiniteCommandAndOutputs(L.law_output, out)) {
+        StopNonFinite(L, t, kNonFiniteOutputs);
         continue;
       }
       L.m_delivered_B_Am2 = out.m_B_Am2;
@@ -170,7 +178,7 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
       }
       const Eigen::Vector3d T_ext_B = disturbances.Torque_B_Nm(R_BI, sample.r_I_m, B_true_B, out.T_mag_B_Nm);
       if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, out, L.allocation.near_singular, dt)) {
-        StopNonFinite(L, t, "an effort integral");
+        StopNonFinite(L, t, FiniteCommandAndOutputs(L.law_output, out) ? "an effort integral" : kNonFiniteOutputs);
         continue;
       }
 

@@ -64,6 +64,29 @@ TEST(dynamics_actuators, RodSaturationKeepsDirectionAndNeverExceedsLimit) {
   EXPECT_GT(saturated, kTrials / 2);  // the sample really exercised the saturated branch
 }
 
+// Truth: the per-rod rule written out here (scale = 1 / max_i(|m_i| / limit_i) when that exceeds 1).
+// With one limit for all rods ApplyActuators divides once, max_i|m_i| / limit; division by a positive
+// number is monotonic under rounding, so both must give the same bits, saturated or not.
+TEST(dynamics_actuators, OneLimitForAllRodsEqualsThePerRodRuleBitForBit) {
+  std::mt19937_64 rng(161226);
+  std::uniform_real_distribution<double> u(-60.0, 60.0);
+  ActuatorLimits limits;
+  limits.max_rod_dipole_Am2 = {30.0, 30.0, 30.0};
+  limits.rod_axes = {true, true, true};
+  const Eigen::Vector3d B(2e-5, -3e-5, 1e-5);
+  for (int i = 0; i < 10000; ++i) {
+    const Eigen::Vector3d m(u(rng), u(rng), u(rng));
+    double worst = 0.0;
+    for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(m[a]) / 30.0);
+    const Eigen::Vector3d expected = worst > 1.0 ? Eigen::Vector3d(m * (1.0 / worst)) : m;
+    const ActuatorOutput out = ApplyActuators(m, 0.0, 0.0, B, limits);
+    ASSERT_EQ(out.rod_saturated, worst > 1.0) << i;
+    ASSERT_EQ(out.m_B_Am2.x(), expected.x()) << i;
+    ASSERT_EQ(out.m_B_Am2.y(), expected.y()) << i;
+    ASSERT_EQ(out.m_B_Am2.z(), expected.z()) << i;
+  }
+}
+
 TEST(dynamics_actuators, WheelTorqueClippedToLimit) {
   ActuatorLimits limits;
   limits.max_wheel_torque_Nm = 0.01;

@@ -5,7 +5,9 @@
 #include "dynamics/rigid_body.hpp"
 
 #include <cmath>
+#include <random>
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include "fieldmodels/input_error.hpp"
@@ -47,6 +49,31 @@ TEST(dynamics_rigid_body, DerivativeMatchesEulerEquationsByHand) {
   EXPECT_DOUBLE_EQ(d[5], 0.4 / 2.0);   // + τ_w on the body about y
   EXPECT_DOUBLE_EQ(d[6], -2.0 / 3.0);
   EXPECT_DOUBLE_EQ(d[7], -0.4);        // ḣ_w = −τ_w
+}
+
+// Truth: the general formula with the full 3×3 products, evaluated here with Eigen exactly as the
+// plant's constructor prepares I⁻¹ (LLT solve). In principal axes the plant skips the products with
+// the zero off-diagonal elements; adding an exact zero to a nonzero double changes no bit, so the two
+// must agree bit for bit (the paper maneuver's outputs depend on it).
+TEST(dynamics_rigid_body, PrincipalAxesPathEqualsTheFullProductsBitForBit) {
+  const Eigen::Matrix3d J = Eigen::Vector3d(30.0, 40.0, 20.0).asDiagonal();
+  const Eigen::Matrix3d J_inv = Eigen::LLT<Eigen::Matrix3d>(J).solve(Eigen::Matrix3d::Identity());
+  const RigidBodyPlant plant(J);
+  std::mt19937_64 rng(20261216);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 10000; ++i) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+    const Eigen::Vector3d w(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng));
+    const double h = u(rng), tau = 1e-3 * u(rng);
+    const Eigen::Vector3d T(1e-4 * u(rng), 1e-4 * u(rng), 1e-4 * u(rng));
+    const RigidBodyStateVector x = PackState({q, w, h});
+    const RigidBodyStateVector dx = plant.Derivative(x, T, tau);
+    const Eigen::Vector3d H = J * w + Eigen::Vector3d(0.0, h, 0.0);
+    const Eigen::Vector3d w_dot = J_inv * (T + Eigen::Vector3d(0.0, tau, 0.0) - w.cross(H));
+    ASSERT_EQ(dx[4], w_dot.x()) << i;
+    ASSERT_EQ(dx[5], w_dot.y()) << i;
+    ASSERT_EQ(dx[6], w_dot.z()) << i;
+  }
 }
 
 TEST(dynamics_rigid_body, TorqueFreeMotionConservesEnergyAndMomentum) {
