@@ -17,8 +17,10 @@ namespace {
 // ~1e-15 relative; 1e-12 accepts that and rejects any real transcription error.
 constexpr double kInertiaSymmetryTolerance = 1e-12;
 
-// std::array with odeint's default array algebra: the stepper's temporaries live on the stack.
-using Stepper = boost::numeric::odeint::runge_kutta4<RigidBodyStateVector>;
+// std::array with odeint's default array algebra: the stepper's temporaries live on the stack. The
+// classic form has the coefficients dt/2, dt/6, dt/3; for steps such as 0.1, 0.25, 0.5 or 1 s they
+// equal the generic form's (1/6)·dt bit for bit, so outputs did not change when it replaced it.
+using Stepper = boost::numeric::odeint::runge_kutta4_classic<RigidBodyStateVector>;
 
 }  // namespace
 

@@ -8,7 +8,8 @@
 /// spin momentum relative to the body. The wheel's own inertia is not modelled (not needed by these
 /// equations), so the kinetic energy below is the platform's only.
 ///
-/// Integration: classic RK4 (boost::numeric::odeint::runge_kutta4), one fixed step per call, inputs
+/// Integration: classic RK4 (boost::numeric::odeint::runge_kutta4_classic: the same method as the
+/// generic runge_kutta4 without its products with the tableau's zeros), one fixed step per call, inputs
 /// held constant over the step (zero-order hold, matching a sampled controller), quaternion
 /// renormalised after the step. No heap allocation per step.
 #include <array>
