@@ -10,10 +10,12 @@ add_library(magsim_control
   bdot.cpp
   bdot_gain.cpp
   unloading.cpp
+  unloading_lever.cpp
   mode_sequencer.cpp
   flight_modes.cpp
 )
 # Repo root on the include path: headers read "control/…"; fieldmodels/input_error.hpp and
 # dynamics/attitude.hpp's WrapPi are header-only.
 target_include_directories(magsim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(magsim_control PUBLIC Eigen3::Eigen)
+# magsim_dynamics: the unloading lever uses the plant's gravity-gradient torque and R_BO.
+target_link_libraries(magsim_control PUBLIC Eigen3::Eigen magsim_dynamics)

@@ -3,7 +3,7 @@
 namespace magsim {
 
 FlightModesLaw::FlightModesLaw(ModeSequencer sequencer, const BdotParameters& bdot, const RodSet& rods,
-                               std::optional<UnloadingParameters> unloading, std::unique_ptr<PdAttitudeLaw> pd)
+                               std::optional<WheelUnloading> unloading, std::unique_ptr<PdAttitudeLaw> pd)
     : sequencer_(std::move(sequencer)), bdot_(bdot), rods_(rods), unloading_(unloading), pd_(std::move(pd)) {}
 
 LawOutput FlightModesLaw::Sample(const Measurement& m, const Eigen::Vector3d& command_rad, double time_s) {
@@ -18,11 +18,12 @@ LawOutput FlightModesLaw::Sample(const Measurement& m, const Eigen::Vector3d& co
     return out;
   }
   if (changed) pd_->Restart(m.attitude_est_rad);
-  out = pd_->Sample(m, command_rad, time_s);
-  if (unloading_) {
-    out.m_direct_B_Am2 = UnloadingDipole_B_Am2(*unloading_, m.wheel_momentum_Nms, m.B_used_B_T);
-    out.has_direct_dipole = true;
-  }
+  if (!unloading_) return pd_->Sample(m, command_rad, time_s);
+  const UnloadingCommand u = unloading_->Sample(m.wheel_momentum_Nms, m.B_used_B_T, command_rad);
+  out = u.has_reference_offset ? pd_->Sample(m, command_rad + u.reference_offset_rad, time_s)
+                               : pd_->Sample(m, command_rad, time_s);
+  out.m_direct_B_Am2 = u.m_direct_B_Am2;
+  out.has_direct_dipole = u.has_direct_dipole;
   return out;
 }
 

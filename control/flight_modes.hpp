@@ -5,9 +5,11 @@
 ///   bdot mode  LawOutput{T_c = 0, m_direct = the B-dot dipole from the magnetometer reading b_k
 ///              (bdot.hpp)}: no torque demand, so the allocation commands no dipole of its own and the
 ///              wheel holds its speed (zero wheel torque);
-///   pd mode    the PD law (pd_attitude_law.hpp) gives T_c; m_direct = the unloading dipole
-///              (unloading.hpp) from the field the allocation uses, when configured. The allocation
-///              adds m_direct to its dipole and the rods' limits apply to the sum (actuators.hpp).
+///   pd mode    the PD law (pd_attitude_law.hpp) gives T_c, with the unloading's reference offset
+///              (unloading.hpp, method pitch_offset) added to the command; m_direct = the
+///              cross-product unloading dipole from the field the allocation uses (method
+///              cross_product). The allocation adds m_direct to its dipole and the rods' limits apply
+///              to the sum (actuators.hpp). Without unloading, the PD law alone.
 /// Entering a pd mode restarts the PD law's filter as at t = 0 (from the estimated attitude of that
 /// sample); entering a bdot mode restarts the B-dot history (its first sample commands zero).
 /// Inputs: Measurement::b_meas_B_T, w_BI_B_rad_s, w_BO_B_rad_s (rates as the exit frames need),
@@ -29,9 +31,9 @@ namespace magsim {
 class FlightModesLaw final : public ControlLaw {
  public:
   /// `sequencer` holds the mode list; `bdot` is flown in bdot modes (gain already resolved) within
-  /// `rods`; `unloading` is added in pd modes (none: no unloading); `pd` is the pointing law.
+  /// `rods`; `unloading` runs in pd modes (none: no unloading); `pd` is the pointing law.
   FlightModesLaw(ModeSequencer sequencer, const BdotParameters& bdot, const RodSet& rods,
-                 std::optional<UnloadingParameters> unloading, std::unique_ptr<PdAttitudeLaw> pd);
+                 std::optional<WheelUnloading> unloading, std::unique_ptr<PdAttitudeLaw> pd);
 
   /// Samples must come in order, one per control period (the sequencer counts them).
   LawOutput Sample(const Measurement& measurement, const Eigen::Vector3d& command_rad, double time_s) override;
@@ -41,7 +43,7 @@ class FlightModesLaw final : public ControlLaw {
   ModeSequencer sequencer_;
   BdotParameters bdot_;
   RodSet rods_;
-  std::optional<UnloadingParameters> unloading_;
+  std::optional<WheelUnloading> unloading_;
   std::unique_ptr<PdAttitudeLaw> pd_;
   BdotState bdot_state_;
   long long sample_{0};  ///< index j of the next control sample

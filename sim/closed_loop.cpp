@@ -59,10 +59,14 @@ struct ClosedLoopSetup {
     loops.reserve(c.loops.size());
     const RigidBodyState initial_body = InitialBodyState(c, environment.orbit());
     const bool flight_modes = FliesFlightModes(c);
-    if (flight_modes) bdot_gain = ResolveBdotGain(c, environment.orbit(), inertia, environment.truth());
+    double mean_motion_rad_s = 0.0;
+    if (flight_modes) {
+      bdot_gain = ResolveBdotGain(c, environment.orbit(), inertia, environment.truth());
+      mean_motion_rad_s = EpochMeanMotion_rad_s(environment.orbit());
+    }
     for (std::size_t i = 0; i < c.loops.size(); ++i) {
       loops.push_back(MakeLoopFromConfig(c, i, environment, initial_body));
-      if (flight_modes) AddFlightModes(c, i, bdot_gain, loops.back());
+      if (flight_modes) AddFlightModes(c, i, bdot_gain, inertia, mean_motion_rad_s, loops.back());
     }
   }
   Eigen::Matrix3d inertia;

@@ -1,5 +1,7 @@
 #include "flight_mode_config.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 
@@ -113,6 +115,9 @@ void ReadFlightModeSections(YamlReader& r, ScenarioConfig& c) {
   if (r.Has("unloading")) {
     YamlReader u = r.Section("unloading");
     UnloadingParameters p;
+    p.method = u.Choice("method", "cross_product", {"cross_product", "pitch_offset"}) == "pitch_offset"
+                   ? UnloadingMethod::kPitchOffset
+                   : UnloadingMethod::kCrossProduct;
     p.gain_per_s = u.RequiredNumber("gain_per_s");
     u.Require(std::isfinite(p.gain_per_s) && p.gain_per_s >= 0.0 && p.gain_per_s <= 1.0, "gain_per_s",
               "must be in [0, 1] 1/s");
@@ -120,6 +125,20 @@ void ReadFlightModeSections(YamlReader& r, ScenarioConfig& c) {
     u.Require(std::isfinite(p.target_momentum_Nms) &&
                   std::fabs(p.target_momentum_Nms) <= std::min(1e6, c.actuators.max_wheel_momentum_Nms),
               "target_momentum_Nms", "must be finite and within ±actuators.wheel.max_momentum_Nms (and ±1e6)");
+    if (p.method == UnloadingMethod::kPitchOffset) {
+      const double max_offset_deg = u.Number("max_offset_deg", 5.0);
+      u.Require(std::isfinite(max_offset_deg) && max_offset_deg > 0.0 && max_offset_deg <= 30.0, "max_offset_deg",
+                "must be in (0, 30] deg");
+      p.max_offset_rad = max_offset_deg * kDegToRad;
+      // The law's lever is the plant's gravity-gradient pitch torque 3n²(I_x − I_z) (control/unloading.hpp).
+      const std::array<double, 9>& I = c.spacecraft.inertia_kgm2;
+      u.Require(c.disturbances.gravity_gradient, "method",
+                "pitch_offset unloads through the gravity-gradient pitch torque: needs disturbances.gravity_gradient: true");
+      u.Require(std::fabs(I[0] - I[8]) >= 1e-3 * std::max(I[0], I[8]), "method",
+                "pitch_offset needs I_x and I_z to differ by at least 0.1 % (its lever is 3n²(I_x − I_z))");
+    } else if (u.Has("max_offset_deg")) {
+      u.Fail("max_offset_deg", "is used only by method: pitch_offset");
+    }
     u.RejectUnknownKeys();
     f.unloading = p;
   }

@@ -26,9 +26,16 @@ bool FliesFlightModes(const ScenarioConfig& config);
 double ResolveBdotGain(const ScenarioConfig& config, OrbitPropagator& orbit, const Eigen::Matrix3d& inertia_kgm2,
                        const FieldSource& truth);
 
+/// n = sqrt(μ/a³) with a from the epoch state by vis-viva (the circular orbit's n exactly) [rad/s].
+/// Calls orbit.At(0) once.
+double EpochMeanMotion_rad_s(OrbitPropagator& orbit);
+
 /// Replaces loop `index`'s law by the flight-mode law (bdot_gain as resolved above) and, for an ideal
 /// loop with a bdot mode, its actuators. Unloading applies to allocation loops only: an ideal loop's
-/// wheel is not modelled. Throws InputError for bad limits or a bad mode list.
-void AddFlightModes(const ScenarioConfig& config, std::size_t index, double bdot_gain, Loop& loop);
+/// wheel is not modelled. The pitch_offset unloading's flight software knows inertia_kgm2 (the scaled
+/// body inertia) and mean_motion_rad_s (EpochMeanMotion_rad_s). Throws InputError for bad limits or a
+/// bad mode list.
+void AddFlightModes(const ScenarioConfig& config, std::size_t index, double bdot_gain,
+                    const Eigen::Matrix3d& inertia_kgm2, double mean_motion_rad_s, Loop& loop);
 
 }  // namespace magsim

@@ -249,6 +249,10 @@ void WriteFlightModesJson(JsonWriter& j, const FlightModesConfig& f, double bdot
     j.BeginObject("unloading");
     j.Number("gain_per_s", f.unloading->gain_per_s);
     j.Number("target_momentum_Nms", f.unloading->target_momentum_Nms);
+    if (f.unloading->method == UnloadingMethod::kPitchOffset) {  // cross_product echoes as before the key existed
+      j.String("method", "pitch_offset");
+      j.Number("max_offset_deg", ConfiguredDegrees(f.unloading->max_offset_rad));
+    }
     j.EndObject();
   }
 }

@@ -6,5 +6,5 @@ magsim_add_test(control_allocation_test allocation_test.cpp LIBS magsim_control 
 magsim_add_test(control_bdot_test bdot_test.cpp LIBS magsim_control magsim_dynamics)
 magsim_add_test(control_bdot_gain_test bdot_gain_test.cpp LIBS magsim_control)
 magsim_add_test(control_mode_sequencer_test mode_sequencer_test.cpp LIBS magsim_control)
-magsim_add_test(control_unloading_test unloading_test.cpp LIBS magsim_control)
+magsim_add_test(control_unloading_test unloading_test.cpp LIBS magsim_control magsim_dynamics)
 magsim_add_test(control_flight_modes_law_test flight_modes_law_test.cpp LIBS magsim_control magsim_dynamics)
