@@ -44,6 +44,9 @@ bdot:
   variant: normalized            # Avanzini & Giulietti, J. Guid. Control Dyn. 35(4), 2012
   gain: avanzini_giulietti       # k* = 2 n (1 + sin ξ_m) J_min, resolved and printed at the start
 
+# (chosen) cross_product, the issue's law. The pointing mode does not converge here with any
+# unloading (README "Flight modes": the wheel reaches its limit either way); method: pitch_offset is
+# the law that unloads when the PD holds its attitude.
 unloading:
   gain_per_s: 1.0e-3             # (chosen) error time constant ≈ 1/k_u ≈ 17 min, slow against the PD loop
   target_momentum_Nms: 0         # (chosen) no momentum bias

@@ -185,8 +185,11 @@ void AddRunSubcommand(CLI::App& app) {
       "Flight modes (configs/detumble_then_point.yaml): `modes:` lists {name, law: bdot|pd, exit:\n"
       "{rate_below_deg_s, for_s, frame: inertial|orbital}, max_duration_s}, flown in order by every loop;\n"
       "`bdot:` {variant: classic|normalized|bang_bang, gain: number|avanzini_giulietti}; `unloading:`\n"
-      "{gain_per_s, target_momentum_Nms} adds the cross-product dumping dipole in pd modes. With modes the\n"
-      "logs gain a `mode` column and summary.json per-loop `modes` and `detumble_time_s`.\n"
+      "{method: cross_product|pitch_offset, gain_per_s, target_momentum_Nms, max_offset_deg} unloads the\n"
+      "wheel in pd modes: cross_product adds the dumping dipole (the PD cancels it), pitch_offset offsets\n"
+      "the PD's pitch reference by at most max_offset_deg so that gravity gradient unloads (needs\n"
+      "gravity_gradient: true). With modes the logs gain a `mode` column and summary.json per-loop\n"
+      "`modes` and `detumble_time_s`.\n"
       "Every key has a documented range (README, Configuration). A bad or duplicate key exits with\n"
       "status 2 and names file:line:column (or the --set flag), the key and the rule.");
   cmd->callback([o] {
