@@ -28,6 +28,7 @@ namespace {
 
 const std::string kPaper = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
 const std::string kDetumble = std::string(MAGSIM_SOURCE_DIR) + "/configs/detumble_then_point.yaml";
+const std::string kUnloading = std::string(MAGSIM_SOURCE_DIR) + "/configs/wheel_unloading.yaml";
 
 std::string ErrorOf(const std::string& path, const std::vector<std::string>& sets) {
   try {
@@ -148,39 +149,33 @@ TEST(FlightModes, DetumbleExitsAtTheReplayedSampleAndTheWheelHolds) {
   }
 }
 
-// Unloading: the paper spacecraft (I = diag(30, 40, 20) kg·m², paper PD gains) at 500 km with gravity
-// gradient, pointing at nadir (the attitude where holding needs no torque, so the wheel has no drift
-// of its own to fight), h_w(0) = 0.15 N·m·s, target h* = 0.1 N·m·s (a momentum bias), igrf loop,
-// 4 orbits at the paper's 0.5 s step. Truths:
-//  - pitch_offset (k_u = 2e-4 /s, Δθ_max = 5°): the closed form of the law (control/unloading.hpp)
-//    with L = 3n²(I_x − I_z) = 3.675e-5 N·m/rad and the PD's settled fraction P/(P + L) = 0.976:
-//    saturated, it unloads at L·0.976·Δθ_max = 3.13e-6 N·m until |Δh| = L Δθ_max/k_u = 0.0160 N·m·s
-//    (10 860 s), then decays at 0.976 k_u to 10 % of the initial 0.05 N·m·s (5 970 s more): 2.96
-//    orbits, plus the pitch loop's lag (its slow pole 9.3e-4 rad/s ≈ 0.2 orbit). Measured: 3.05. The
-//    attitude error stays below Δθ_max (the offset is 0.976 of it; measured max 4.88°).
-//  - no unloading: nothing removes the error (holding nadir needs no wheel torque): measured
-//    0.05 → 0.0515 N·m·s.
+// Unloading, configs/wheel_unloading.yaml: the paper spacecraft (I = diag(30, 40, 20) kg·m², paper
+// PD gains) at 500 km with gravity gradient, holding nadir (the attitude where holding needs no torque,
+// so the wheel has no drift of its own), h_w(0) = 0.15 N·m·s, target h* = 0.1 N·m·s (a momentum bias),
+// igrf loop, 4 orbits at the paper's 0.5 s step. Flown three times. Truths:
+//  - as shipped, pitch_offset (k_u = 2e-4 /s, Δθ_max = 5°): the closed form of the law
+//    (control/unloading.hpp) with L = 3n²(I_x − I_z) = 3.675e-5 N·m/rad and the PD's settled fraction
+//    P/(P + L) = 0.976: saturated, it unloads at L·0.976·Δθ_max = 3.13e-6 N·m until
+//    |Δh| = L Δθ_max/k_u = 0.0160 N·m·s (10 860 s), then decays at 0.976 k_u to 10 % of the initial
+//    0.05 N·m·s (5 970 s more): 2.96 orbits, plus the pitch loop's lag (its slow pole 9.3e-4 rad/s
+//    ≈ 0.2 orbit). Measured: 3.05. The attitude error stays below Δθ_max (the offset settles at 0.976
+//    of it; measured max 4.88°).
+//  - k_u = 0 (no unloading): nothing removes the error (holding nadir needs no wheel torque):
+//    measured 0.05 → 0.0515 N·m·s.
 //  - cross_product (k_u = 2e-4 /s): the PD cancels its torque on the wheel and keeps a pitch error
 //    θ ≈ −k_u Δh/P, through which gravity gradient pushes h_w the wrong way (control/unloading.hpp):
 //    measured 0.05 → 0.072 N·m·s.
 TEST(FlightModes, PitchOffsetUnloadingConvergesAndTheOthersDoNot) {
   const double orbit_s = 2.0 * kPi / 1.10678344633e-3;  // 500 km circular: 5 676.98 s
   const double h_target = 0.1, dh0 = 0.05;
-  const std::vector<std::string> base = {
-      "duration_s=22708", "output.log_interval_s=10", "disturbances.gravity_gradient=true",
-      "controller.derivative_on=measurement", "spacecraft.initial_wheel_momentum_Nms=0.15",
-      "commands=[{time_s: 0, roll_deg: 0, pitch_deg: 0, yaw_deg: 0}]",
-      "loops=[{name: igrf, actuation: allocation, model: {model: IGRF12, kind: reference}}]"};
   struct Flown {
     double last_dh;          // |h_w − h*| at the end [N·m·s]
     double converged_s;      // from then on |h_w − h*| < 10 % of the initial [s]; NaN if never
-    double max_error_deg;    // largest |command − attitude| on any axis over the run [deg]
+    double max_error_deg;    // largest |command − attitude| on any axis over the run (the command is nadir) [deg]
   };
-  const auto fly = [&](const std::string& unloading) {
-    std::vector<std::string> sets = base;
-    if (!unloading.empty()) sets.push_back("unloading=" + unloading);
+  const auto fly = [&](const std::vector<std::string>& sets) {
     Flown f{0.0, std::nan(""), 0.0};
-    RunClosedLoop(LoadScenarioConfig(kPaper, sets), [&](std::size_t, const LoopSample& x) {
+    RunClosedLoop(LoadScenarioConfig(kUnloading, sets), [&](std::size_t, const LoopSample& x) {
       const double dh = std::fabs(x.wheel_momentum_Nms - h_target);
       f.last_dh = dh;
       if (dh >= 0.1 * dh0) {
@@ -192,14 +187,14 @@ TEST(FlightModes, PitchOffsetUnloadingConvergesAndTheOthersDoNot) {
     });
     return f;
   };
-  const Flown pitch = fly("{method: pitch_offset, gain_per_s: 2e-4, target_momentum_Nms: 0.1, max_offset_deg: 5}");
+  const Flown pitch = fly({});
   ASSERT_FALSE(std::isnan(pitch.converged_s)) << "final |Δh| " << pitch.last_dh;
   EXPECT_GE(pitch.converged_s / orbit_s, 2.96);  // no faster than the saturated closed form
   EXPECT_LE(pitch.converged_s / orbit_s, 3.5);   // the closed form plus the pitch loop's lag
   EXPECT_LT(pitch.max_error_deg, 5.0);           // within Δθ_max
-  const Flown none = fly("");
+  const Flown none = fly({"unloading.gain_per_s=0"});
   EXPECT_GE(none.last_dh, dh0);
-  const Flown cross = fly("{gain_per_s: 2e-4, target_momentum_Nms: 0.1}");
+  const Flown cross = fly({"unloading.method=cross_product"});
   EXPECT_GT(cross.last_dh, 1.2 * dh0);
   std::printf("unloading over 4 orbits: pitch_offset below 10 %% after %.2f orbits (max error %.2f deg); "
               "|dh| at the end: none %.4f, cross_product %.4f N m s (initial %.2f)\n",
