@@ -9,6 +9,9 @@
 //    n = sqrt(μ/a³) = 1.10678344633e-3 rad/s, I = diag(30, 40, 20) kg·m² → L = 3n²·10 =
 //    3.67490879e-5 N·m/rad; k_u = 2e-4 /s and Δh = 1e-3 N·m·s → Δθ = 5.44231194e-3 rad; Δh = 0.05
 //    N·m·s asks for 0.272 rad and is clipped to Δθ_max = 5° = 0.0872664626 rad.
+//  - the premise of both (README "Flight modes"): dotting the torque balance m × b + τ_w ŷ = T_c
+//    with b gives τ_w b_y = T_c·b for any exact allocation, so a dipole added after Eq. 24 changes the
+//    body torque by m_u × b and the wheel torque not at all; checked over 10⁴ random fields;
 //  - sign: with the offset held, the wheel torque changes by needs_y(Δθ) (unloading_lever.hpp), and
 //    ḣ_w = −τ_w must equal −k_u Δh (the error decays).
 #include "control/unloading.hpp"
@@ -19,6 +22,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "control/allocator.hpp"
 #include "control/unloading_lever.hpp"
 #include "fieldmodels/constants.hpp"
 
@@ -46,6 +50,27 @@ TEST(control_unloading, TorqueOpposesMomentumErrorPerpendicularToField) {
     EXPECT_NEAR(torque.y(), -p.gain_per_s * dh.y() * (1.0 - by2), 1e-15);
   }
   EXPECT_EQ(UnloadingDipole_B_Am2(p, 3.0, Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero());
+}
+
+TEST(control_unloading, AnAddedDipoleNeverReachesTheWheel) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> field(-50e-6, 50e-6), torque(-1e-3, 1e-3);
+  const auto eq24 = MakeAllocatorFromConfig(AllocationConfig{}, {true, false, true});
+  const UnloadingParameters p{UnloadingMethod::kCrossProduct, 1e-3, 0.0, 0.0};
+  for (int trial = 0; trial < 10000; ++trial) {
+    const Eigen::Vector3d b(field(rng), field(rng), field(rng));
+    if (std::fabs(b.y()) < 0.05 * b.norm()) continue;  // away from Eq. 24's regularised band
+    LawOutput law;
+    law.T_c_B_Nm = Eigen::Vector3d(torque(rng), torque(rng), torque(rng));
+    const AllocationResult plain = AllocateLawOutput(*eq24, law, b);
+    law.m_direct_B_Am2 = UnloadingDipole_B_Am2(p, 0.3, b);
+    law.has_direct_dipole = true;
+    const AllocationResult with = AllocateLawOutput(*eq24, law, b);
+    EXPECT_NEAR(with.tau_wheel_Nm * b.y(), law.T_c_B_Nm.dot(b), 1e-15);
+    EXPECT_EQ(with.tau_wheel_Nm, plain.tau_wheel_Nm);
+    const Eigen::Vector3d body_torque = with.m_B_Am2.cross(b) + Eigen::Vector3d(0.0, with.tau_wheel_Nm, 0.0);
+    EXPECT_LE((body_torque - law.T_c_B_Nm - law.m_direct_B_Am2.cross(b)).norm(), 1e-15);
+  }
 }
 
 TEST(control_unloading, HoldingTorqueMatchesTheSmallAngleClosedForms) {
