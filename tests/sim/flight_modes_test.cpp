@@ -7,6 +7,7 @@
 //    control sample, the rule of control/mode_sequencer.hpp counted here by a plain loop);
 //  - an invariant: one pd mode (or no unloading) is today's loop, sample for sample;
 //  - every bad key of the new sections gives file:line:col, the dotted key and the rule;
+//  - the resolved unloading section is echoed in the scenario as configured (the typed values);
 //  - wheel unloading (pitch_offset) against the closed form of its law (control/unloading.hpp), with
 //    the wheel momentum and the attitude error measured in the run's own log; see that test.
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/engine/closed_loop.hpp"
 #include "sim/engine/scenario_config.hpp"
+#include "sim/outputs/run_outputs.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {
@@ -83,6 +86,25 @@ TEST(FlightModes, BadKeysNameTheirRule) {
   EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"}).find("modes[0].law = spin: must be one of bdot, pd"),
             std::string::npos)
       << ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"});
+}
+
+TEST(FlightModes, UnloadingIsEchoedAsConfigured) {
+  const auto scenario_of = [](const std::vector<std::string>& sets) {
+    const ScenarioConfig c = LoadScenarioConfig(kUnloading, sets);
+    std::ostringstream out;
+    WriteCheckJson(c, CheckScenario(c), out);
+    std::string json;  // without whitespace: the writer's indentation is not the point
+    for (char ch : out.str()) {
+      if (ch != ' ' && ch != '\n') json += ch;
+    }
+    json = json.substr(json.find("\"unloading\":{"));
+    return json.substr(0, json.find('}') + 1);
+  };
+  EXPECT_EQ(scenario_of({"unloading.max_offset_deg=3.5"}),
+            "\"unloading\":{\"gain_per_s\":2e-04,\"target_momentum_Nms\":0.1,\"method\":\"pitch_offset\","
+            "\"max_offset_deg\":3.5}");
+  // cross_product: as before the key existed
+  EXPECT_EQ(scenario_of({"unloading.method=cross_product"}), "\"unloading\":{\"gain_per_s\":2e-04,\"target_momentum_Nms\":0.1}");
 }
 
 TEST(FlightModes, ResolvedGainMatchesHandComputation) {
