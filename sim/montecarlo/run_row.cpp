@@ -34,7 +34,10 @@ std::string CsvField(std::string text) {
 
 std::string Join(const std::vector<std::string>& fields) {
   std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + CsvField(fields[i]);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i) line += ',';
+    line += CsvField(fields[i]);
+  }
   return line;
 }
 
@@ -80,7 +83,7 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
         if (m.name != spec.loop_names[l]) continue;
         std::size_t c = metrics_begin + 1 + l * std::size(kLoopColumns);
         f[c++] = m.status;
-        f[c++] = m.converged ? "1" : "0";
+        f[c++] = std::string(1, m.converged ? '1' : '0');
         for (int axis = 0; axis < 3; ++axis) f[c++] = FormatDouble(m.effort_applied_Nms[axis]);
         f[c++] = FormatDouble(m.dipole_effort_Am2s);
         f[c++] = FormatDouble(m.dipole_energy_A2m4s);
