@@ -8,7 +8,8 @@
 /// spin momentum relative to the body. The wheel's own inertia is not modelled (not needed by these
 /// equations), so the kinetic energy below is the platform's only.
 ///
-/// Integration: classic RK4 (boost::numeric::odeint::runge_kutta4), one fixed step per call, inputs
+/// Integration: classic RK4 (boost::numeric::odeint::runge_kutta4_classic: the same method as the
+/// generic runge_kutta4 without its products with the tableau's zeros), one fixed step per call, inputs
 /// held constant over the step (zero-order hold, matching a sampled controller), quaternion
 /// renormalised after the step. No heap allocation per step.
 #include <array>
@@ -56,6 +57,10 @@ class RigidBodyPlant {
  private:
   Eigen::Matrix3d inertia_kgm2_;
   Eigen::Matrix3d inverse_inertia_1_kgm2_;  ///< I⁻¹, computed once [1/(kg·m²)]
+  /// The inertia given in principal axes (all off-diagonal elements exactly 0, as in every shipped
+  /// configuration): Derivative then skips the products with those zeros. Adding an exact 0 to a
+  /// nonzero double changes nothing, so both paths give the same bits (tested).
+  bool principal_axes_{false};
 };
 
 }  // namespace magsim

@@ -6,10 +6,16 @@
 //  - the exit sample replayed independently from the logged per-step rates (|w_BI_B| at every
 //    control sample, the rule of control/mode_sequencer.hpp counted here by a plain loop);
 //  - an invariant: one pd mode (or no unloading) is today's loop, sample for sample;
-//  - every bad key of the new sections gives file:line:col, the dotted key and the rule.
+//  - every bad key of the new sections gives file:line:col, the dotted key and the rule;
+//  - the resolved unloading section is echoed in the scenario as configured (the typed values);
+//  - wheel unloading (pitch_offset) against the closed form of its law (control/unloading.hpp), with
+//    the wheel momentum and the attitude error measured in the run's own log; see that test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +23,7 @@
 #include "fieldmodels/input_error.hpp"
 #include "sim/engine/closed_loop.hpp"
 #include "sim/engine/scenario_config.hpp"
+#include "sim/outputs/run_outputs.hpp"
 #include "tests/fieldmodels/test_support.hpp"
 
 namespace magsim {
@@ -24,6 +31,7 @@ namespace {
 
 const std::string kPaper = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
 const std::string kDetumble = std::string(MAGSIM_SOURCE_DIR) + "/configs/detumble_then_point.yaml";
+const std::string kUnloading = std::string(MAGSIM_SOURCE_DIR) + "/configs/wheel_unloading.yaml";
 
 std::string ErrorOf(const std::string& path, const std::vector<std::string>& sets) {
   try {
@@ -61,10 +69,42 @@ TEST(FlightModes, BadKeysNameTheirRule) {
             std::string::npos);
   EXPECT_NE(ErrorOf(kDetumble, {"unloading.target_momentum_Nms=5"}).find("within ±actuators.wheel.max_momentum_Nms"),
             std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"unloading.method=dump"}).find("unloading.method = dump: must be one of cross_product, pitch_offset"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"unloading.max_offset_deg=3"}).find("unloading.max_offset_deg = 3: is used only by method: pitch_offset"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"unloading.method=pitch_offset", "unloading.max_offset_deg=40"})
+                .find("unloading.max_offset_deg = 40: must be in (0, 30] deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"unloading.method=pitch_offset", "disturbances.gravity_gradient=false"})
+                .find("unloading.method = pitch_offset: pitch_offset unloads through the gravity-gradient pitch torque"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kDetumble, {"unloading.method=pitch_offset", "spacecraft.inertia_kgm2=[20, 40, 20]"})
+                .find("pitch_offset needs I_x and I_z to differ"),
+            std::string::npos);
   // Errors in the file itself carry its line and column.
   EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"}).find("modes[0].law = spin: must be one of bdot, pd"),
             std::string::npos)
       << ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"});
+}
+
+TEST(FlightModes, UnloadingIsEchoedAsConfigured) {
+  const auto scenario_of = [](const std::vector<std::string>& sets) {
+    const ScenarioConfig c = LoadScenarioConfig(kUnloading, sets);
+    std::ostringstream out;
+    WriteCheckJson(c, CheckScenario(c), out);
+    std::string json;  // without whitespace: the writer's indentation is not the point
+    for (char ch : out.str()) {
+      if (ch != ' ' && ch != '\n') json += ch;
+    }
+    json = json.substr(json.find("\"unloading\":{"));
+    return json.substr(0, json.find('}') + 1);
+  };
+  EXPECT_EQ(scenario_of({"unloading.max_offset_deg=3.5"}),
+            "\"unloading\":{\"gain_per_s\":2e-04,\"target_momentum_Nms\":0.1,\"method\":\"pitch_offset\","
+            "\"max_offset_deg\":3.5}");
+  // cross_product: as before the key existed
+  EXPECT_EQ(scenario_of({"unloading.method=cross_product"}), "\"unloading\":{\"gain_per_s\":2e-04,\"target_momentum_Nms\":0.1}");
 }
 
 TEST(FlightModes, ResolvedGainMatchesHandComputation) {
@@ -129,6 +169,58 @@ TEST(FlightModes, DetumbleExitsAtTheReplayedSampleAndTheWheelHolds) {
       if (j >= exit) break;
     }
   }
+}
+
+// Unloading, configs/wheel_unloading.yaml: the paper spacecraft (I = diag(30, 40, 20) kg·m², paper
+// PD gains) at 500 km with gravity gradient, holding nadir (the attitude where holding needs no torque,
+// so the wheel has no drift of its own), h_w(0) = 0.15 N·m·s, target h* = 0.1 N·m·s (a momentum bias),
+// igrf loop, 4 orbits at the paper's 0.5 s step. Flown three times. Truths:
+//  - as shipped, pitch_offset (k_u = 2e-4 /s, Δθ_max = 5°): the closed form of the law
+//    (control/unloading.hpp) with L = 3n²(I_x − I_z) = 3.675e-5 N·m/rad and the PD's settled fraction
+//    P/(P + L) = 0.976: saturated, it unloads at L·0.976·Δθ_max = 3.13e-6 N·m until
+//    |Δh| = L Δθ_max/k_u = 0.0160 N·m·s (10 860 s), then decays at 0.976 k_u to 10 % of the initial
+//    0.05 N·m·s (5 970 s more): 2.96 orbits, plus the pitch loop's lag (its slow pole 9.3e-4 rad/s
+//    ≈ 0.2 orbit). Measured: 3.05. The attitude error stays below Δθ_max (the offset settles at 0.976
+//    of it; measured max 4.88°).
+//  - k_u = 0 (no unloading): nothing removes the error (holding nadir needs no wheel torque):
+//    measured 0.05 → 0.0515 N·m·s.
+//  - cross_product (k_u = 2e-4 /s): the PD cancels its torque on the wheel and keeps a pitch error
+//    θ ≈ −k_u Δh/P, through which gravity gradient pushes h_w the wrong way (control/unloading.hpp):
+//    measured 0.05 → 0.072 N·m·s.
+TEST(FlightModes, PitchOffsetUnloadingConvergesAndTheOthersDoNot) {
+  const double orbit_s = 2.0 * kPi / 1.10678344633e-3;  // 500 km circular: 5 676.98 s
+  const double h_target = 0.1, dh0 = 0.05;
+  struct Flown {
+    double last_dh;          // |h_w − h*| at the end [N·m·s]
+    double converged_s;      // from then on |h_w − h*| < 10 % of the initial [s]; NaN if never
+    double max_error_deg;    // largest |command − attitude| on any axis over the run (the command is nadir) [deg]
+  };
+  const auto fly = [&](const std::vector<std::string>& sets) {
+    Flown f{0.0, std::nan(""), 0.0};
+    RunClosedLoop(LoadScenarioConfig(kUnloading, sets), [&](std::size_t, const LoopSample& x) {
+      const double dh = std::fabs(x.wheel_momentum_Nms - h_target);
+      f.last_dh = dh;
+      if (dh >= 0.1 * dh0) {
+        f.converged_s = std::nan("");
+      } else if (std::isnan(f.converged_s)) {
+        f.converged_s = x.time_s;
+      }
+      for (double a : x.attitude_rad) f.max_error_deg = std::max(f.max_error_deg, std::fabs(a) / kDegToRad);
+    });
+    return f;
+  };
+  const Flown pitch = fly({});
+  ASSERT_FALSE(std::isnan(pitch.converged_s)) << "final |Δh| " << pitch.last_dh;
+  EXPECT_GE(pitch.converged_s / orbit_s, 2.96);  // no faster than the saturated closed form
+  EXPECT_LE(pitch.converged_s / orbit_s, 3.5);   // the closed form plus the pitch loop's lag
+  EXPECT_LT(pitch.max_error_deg, 5.0);           // within Δθ_max
+  const Flown none = fly({"unloading.gain_per_s=0"});
+  EXPECT_GE(none.last_dh, dh0);
+  const Flown cross = fly({"unloading.method=cross_product"});
+  EXPECT_GT(cross.last_dh, 1.2 * dh0);
+  std::printf("unloading over 4 orbits: pitch_offset below 10 %% after %.2f orbits (max error %.2f deg); "
+              "|dh| at the end: none %.4f, cross_product %.4f N m s (initial %.2f)\n",
+              pitch.converged_s / orbit_s, pitch.max_error_deg, none.last_dh, cross.last_dh, dh0);
 }
 
 }  // namespace
