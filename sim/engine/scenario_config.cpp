@@ -1,6 +1,5 @@
 #include "scenario_config.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -462,10 +461,7 @@ ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std
     if (list.empty()) r.Fail("loops", "needs at least one loop {name, actuation, model}");
     for (auto& e : list) {
       LoopConfig loop;
-      loop.name = e.RequiredString("name");
-      bool ok = !loop.name.empty();
-      for (char ch : loop.name) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
-      e.Require(ok, "name", "must be a non-empty word of letters, digits, _ or - (it names the CSV file)");
+      loop.name = e.RequiredWord("name", "it names the CSV file");
       for (const auto& other : c.loops) e.Require(other.name != loop.name, "name", "must be unique");
       loop.ideal = e.Choice("actuation", "allocation", {"ideal", "allocation"}) == "ideal";
       if (loop.ideal) {

@@ -1,5 +1,6 @@
 #include "yaml_reader.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -248,6 +249,14 @@ std::vector<std::string> YamlReader::Strings(const std::string& key, std::size_t
 std::string YamlReader::RequiredString(const std::string& key) {
   if (!Has(key)) Fail(key, "is required");
   return String(key, "");
+}
+
+std::string YamlReader::RequiredWord(const std::string& key, const std::string& use) {
+  const std::string v = RequiredString(key);
+  bool word = !v.empty();
+  for (char ch : v) word = word && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
+  Require(word, key, "must be a non-empty word of letters, digits, _ or - (" + use + ")");
+  return v;
 }
 
 std::string YamlReader::Choice(const std::string& key, const std::string& fallback,

@@ -51,6 +51,9 @@ class YamlReader {
   bool Bool(const std::string& key, bool fallback);
   std::string String(const std::string& key, const std::string& fallback);
   std::string RequiredString(const std::string& key);
+  /// A required name that becomes part of a file name or a CSV cell: a non-empty word of letters,
+  /// digits, _ or -. `use` ends the error message, e.g. "it names the CSV file".
+  std::string RequiredWord(const std::string& key, const std::string& use);
   /// One of `choices`.
   std::string Choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
   std::array<double, 3> Vector3(const std::string& key, const std::array<double, 3>& fallback);

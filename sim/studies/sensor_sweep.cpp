@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -80,10 +79,7 @@ std::vector<SweepOrbit> ReadOrbits(YamlReader& r) {
   r.Require(!list.empty() && list.size() <= 20, "orbits", "needs 1 to 20 orbits {name, inclination_deg}");
   for (YamlReader& e : list) {
     SweepOrbit o;
-    o.name = e.RequiredString("name");
-    bool word = !o.name.empty();
-    for (char c : o.name) word = word && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
-    e.Require(word, "name", "must be a non-empty word of letters, digits, _ or - (a CSV cell)");
+    o.name = e.RequiredWord("name", "a CSV cell");
     for (const SweepOrbit& other : orbits) e.Require(other.name != o.name, "name", "must be unique");
     o.from_scenario = !e.Has("inclination_deg");
     if (!o.from_scenario) o.inclination_deg = ReadBounded(e, "inclination_deg", 0.0, 0.0, 180.0);
