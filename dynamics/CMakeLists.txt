@@ -7,6 +7,7 @@ add_library(magsim_dynamics
   keplerian.cpp
   orbit_propagator.cpp
   rigid_body.cpp
+  rigid_body_batch.cpp
   gravity_gradient.cpp
   actuators.cpp
   actuator_stage.cpp

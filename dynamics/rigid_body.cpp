@@ -57,6 +57,13 @@ RigidBodyPlant::RigidBodyPlant(const Eigen::Matrix3d& inertia_kgm2) : inertia_kg
 
 RigidBodyStateVector RigidBodyPlant::Derivative(const RigidBodyStateVector& x, const Eigen::Vector3d& T_ext_B_Nm,
                                                 double tau_wheel_Nm) const {
+  RigidBodyStateVector dxdt;
+  DerivativeInto(x.data(), T_ext_B_Nm, tau_wheel_Nm, dxdt.data());
+  return dxdt;
+}
+
+void RigidBodyPlant::DerivativeInto(const double* x, const Eigen::Vector3d& T_ext_B_Nm, double tau_wheel_Nm,
+                                    double* dxdt) const {
   const Eigen::Vector3d w_BI_B(x[4], x[5], x[6]);
   const double h_w = x[7];
   // The hot path of every run (4 calls per step per loop): in principal axes the two 3×3 products
@@ -68,7 +75,14 @@ RigidBodyStateVector RigidBodyPlant::Derivative(const RigidBodyStateVector& x, c
   const Eigen::Vector3d w_dot = principal_axes_ ? Eigen::Vector3d(inverse_inertia_1_kgm2_.diagonal().cwiseProduct(net_B_Nm))
                                                 : Eigen::Vector3d(inverse_inertia_1_kgm2_ * net_B_Nm);
   const QuaternionWxyz q_dot = QuaternionDerivative_IB({x[0], x[1], x[2], x[3]}, w_BI_B);
-  return {q_dot[0], q_dot[1], q_dot[2], q_dot[3], w_dot.x(), w_dot.y(), w_dot.z(), -tau_wheel_Nm};
+  dxdt[0] = q_dot[0];
+  dxdt[1] = q_dot[1];
+  dxdt[2] = q_dot[2];
+  dxdt[3] = q_dot[3];
+  dxdt[4] = w_dot.x();
+  dxdt[5] = w_dot.y();
+  dxdt[6] = w_dot.z();
+  dxdt[7] = -tau_wheel_Nm;
 }
 
 RigidBodyState RigidBodyPlant::Step(const RigidBodyState& state, const Eigen::Vector3d& T_ext_B_Nm,

@@ -46,6 +46,9 @@ class RigidBodyPlant {
   /// The continuous-time right-hand side ẋ = f(x, T_ext_B, τ_w) that Step integrates.
   RigidBodyStateVector Derivative(const RigidBodyStateVector& x, const Eigen::Vector3d& T_ext_B_Nm,
                                   double tau_wheel_Nm) const;
+  /// The same on raw storage (8 doubles in the RigidBodyStateVector layout each), for integrators
+  /// that keep several bodies in one vector (rigid_body_batch.hpp).
+  void DerivativeInto(const double* x, const Eigen::Vector3d& T_ext_B_Nm, double tau_wheel_Nm, double* dxdt) const;
 
   /// Platform rotational kinetic energy ½ wᵀ I w [J] (wheel spin energy excluded, see above).
   /// Conserved when T_ext = 0 and τ_w = 0, whatever h_w.

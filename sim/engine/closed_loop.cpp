@@ -7,6 +7,7 @@
 
 #include "dynamics/attitude.hpp"
 #include "dynamics/gravity_gradient.hpp"
+#include "dynamics/rigid_body_batch.hpp"
 #include "sim/engine/loop_environment.hpp"
 #include "sim/engine/loop_flight_modes.hpp"
 #include "sim/engine/loop_stages.hpp"
@@ -113,6 +114,9 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
   const CommandSchedule schedule{c.commands};
   std::size_t command_cursor = 0;
   const Eigen::Vector3d no_rod_field = Eigen::Vector3d::Zero();
+  RigidBodyBatch bodies(plant);
+  std::vector<std::size_t> stepping;  // the loops whose bodies are in `bodies` this step
+  stepping.reserve(loops.size());
 
   for (long long k = 0; k <= steps; ++k) {
     const bool last = k == steps;
@@ -125,6 +129,10 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
     if (progress && k % kProgressIntervalSteps == 0) progress(k);
     const bool log_now = log_ratio > 0 && k % log_ratio == 0;
 
+    std::size_t alive = 0;
+    for (const Loop& L : loops) alive += L.alive;
+    bodies.Resize(alive);  // a no-op unless a loop stopped
+    stepping.clear();
     for (std::size_t li = 0; li < loops.size(); ++li) {
       Loop& L = loops[li];
       if (!L.alive) continue;
@@ -186,7 +194,17 @@ RunSummary RunClosedLoop(const ScenarioConfig& c, const SampleSink& sink, const 
         continue;
       }
 
-      const RigidBodyState next = plant.Step(L.body, T_ext_B, out.tau_wheel_Nm, dt);
+      bodies.Set(stepping.size(), L.body, T_ext_B, out.tau_wheel_Nm);
+      stepping.push_back(li);
+    }
+
+    // One plant step for every loop that got here, all bodies together (rigid_body_batch.hpp).
+    if (stepping.empty()) continue;
+    bodies.Resize(stepping.size());  // differs only when a loop stopped during this step
+    bodies.Step(dt);
+    for (std::size_t b = 0; b < stepping.size(); ++b) {
+      Loop& L = loops[stepping[b]];
+      const RigidBodyState next = bodies.Get(b);
       if (!next.w_BI_B_rad_s.allFinite() || !next.q_IB.coeffs().allFinite() || !std::isfinite(next.wheel_momentum_Nms)) {
         StopNonFinite(L, t + dt, "the state");  // L.body keeps the last finite state
         continue;

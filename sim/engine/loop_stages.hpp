@@ -5,7 +5,7 @@
 ///   control law control/control_law.hpp      Measurement, command → LawOutput (T_c and/or m_direct)
 ///   allocation  control/allocator.hpp        LawOutput, B_used_B → AllocationResult (none: ideal loop)
 ///   actuators   dynamics/actuator_stage.hpp  command, B_true_B → ActuatorOutput
-///   plant       dynamics/rigid_body.hpp      shared by all loops (one RK4 step)
+///   plant       dynamics/rigid_body_batch.hpp all loops' bodies in one RK4 step (bit-identical to one each)
 ///   metrics     sim/engine/loop_metrics.hpp         truth and delivered outputs → LoopMetrics
 /// The control law, allocation and sensing run at control samples; their outputs are held between
 /// them (zero-order hold). To add a law or a flight-mode switch, implement ControlLaw and build it in

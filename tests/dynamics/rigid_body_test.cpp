@@ -3,9 +3,11 @@
 // λ = (I3 − I1)/I1 · w3, attitude = rotation about H at |H|/I1 composed with body spin −λ); closed
 // forms of single-axis spin-up; Euler's equations evaluated by hand for the derivative.
 #include "dynamics/rigid_body.hpp"
+#include "dynamics/rigid_body_batch.hpp"
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
@@ -73,6 +75,44 @@ TEST(dynamics_rigid_body, PrincipalAxesPathEqualsTheFullProductsBitForBit) {
     ASSERT_EQ(dx[4], w_dot.x()) << i;
     ASSERT_EQ(dx[5], w_dot.y()) << i;
     ASSERT_EQ(dx[6], w_dot.z()) << i;
+  }
+}
+
+// Truth: RigidBodyPlant::Step applied to each body alone. The batch must give the same bits for
+// every body, for a full and a principal-axes inertia, and keep the bodies set so far when it is
+// resized (a loop that stops drops out of the closed loop's batch).
+TEST(dynamics_rigid_body, BatchStepEqualsSingleStepsBitForBit) {
+  std::mt19937_64 rng(1216);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Eigen::Matrix3d& J : {FullInertia_kgm2(), Eigen::Matrix3d(Eigen::Vector3d(30.0, 40.0, 20.0).asDiagonal())}) {
+    const RigidBodyPlant plant(J);
+    RigidBodyBatch batch(plant);
+    for (int trial = 0; trial < 200; ++trial) {
+      const std::size_t bodies = 1 + static_cast<std::size_t>(trial % 4);
+      std::vector<RigidBodyState> states(bodies);
+      std::vector<Eigen::Vector3d> torques(bodies);
+      std::vector<double> wheel(bodies);
+      batch.Resize(bodies);
+      for (std::size_t i = 0; i < bodies; ++i) {
+        states[i].q_IB = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+        states[i].w_BI_B_rad_s = 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        states[i].wheel_momentum_Nms = u(rng);
+        torques[i] = 1e-4 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        wheel[i] = 1e-3 * u(rng);
+        batch.Set(i, states[i], torques[i], wheel[i]);
+      }
+      const std::size_t kept = trial % 3 == 0 ? (bodies + 1) / 2 : bodies;
+      batch.Resize(kept);
+      batch.Step(kDt_s);
+      for (std::size_t i = 0; i < kept; ++i) {
+        const RigidBodyState one = plant.Step(states[i], torques[i], wheel[i], kDt_s);
+        const RigidBodyState many = batch.Get(i);
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(one.q_IB.coeffs()[c], many.q_IB.coeffs()[c]) << trial << " " << i;
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(one.w_BI_B_rad_s[c], many.w_BI_B_rad_s[c]) << trial << " " << i;
+        ASSERT_EQ(one.wheel_momentum_Nms, many.wheel_momentum_Nms) << trial << " " << i;
+      }
+    }
+    EXPECT_THROW(batch.Step(0.0), InputError);
   }
 }
 
