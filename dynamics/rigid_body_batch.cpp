@@ -1,12 +1,12 @@
 #include "rigid_body_batch.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 
 #include "fieldmodels/input_error.hpp"
-#include "quaternion.hpp"
 
 namespace magsim {
 
@@ -34,16 +34,8 @@ void RigidBodyBatch::Resize(std::size_t bodies) {
 }
 
 void RigidBodyBatch::Set(std::size_t i, const RigidBodyState& s, const Eigen::Vector3d& T_ext_B_Nm, double tau_wheel_Nm) {
-  const QuaternionWxyz q = ToScalarFirst(s.q_IB);  // the layout of PackState
-  double* x = x_.data() + 8 * i;
-  x[0] = q[0];
-  x[1] = q[1];
-  x[2] = q[2];
-  x[3] = q[3];
-  x[4] = s.w_BI_B_rad_s.x();
-  x[5] = s.w_BI_B_rad_s.y();
-  x[6] = s.w_BI_B_rad_s.z();
-  x[7] = s.wheel_momentum_Nms;
+  const RigidBodyStateVector x = PackState(s);
+  std::copy(x.begin(), x.end(), x_.data() + 8 * i);
   torques_B_Nm_[i] = T_ext_B_Nm;
   wheel_torques_Nm_[i] = tau_wheel_Nm;
 }
@@ -59,11 +51,9 @@ void RigidBodyBatch::Step(double dt_s) {
 }
 
 RigidBodyState RigidBodyBatch::Get(std::size_t i) const {
-  const double* x = x_.data() + 8 * i;
-  RigidBodyState s;
-  s.q_IB = FromScalarFirst({x[0], x[1], x[2], x[3]});  // as UnpackState
-  s.w_BI_B_rad_s = Eigen::Vector3d(x[4], x[5], x[6]);
-  s.wheel_momentum_Nms = x[7];
+  RigidBodyStateVector x;
+  std::copy_n(x_.data() + 8 * i, x.size(), x.begin());
+  RigidBodyState s = UnpackState(x);
   s.q_IB.normalize();  // as RigidBodyPlant::Step
   return s;
 }
