@@ -40,6 +40,8 @@ class RigidBodyPlant {
   /// Advances by dt_s with T_ext_B_Nm (all external torques: magnetic, disturbance, or the ideal
   /// controller torque) and the wheel motor torque τ_w held constant. Do NOT include τ_w ŷ in
   /// T_ext_B_Nm: it enters the body equation here. Throws InputError unless dt_s > 0.
+  /// The closed loop steps its bodies together (rigid_body_batch.hpp); this one-body step is the
+  /// reference the batch is tested against bit for bit, and the one the physics tests exercise.
   RigidBodyState Step(const RigidBodyState& state, const Eigen::Vector3d& T_ext_B_Nm, double tau_wheel_Nm,
                       double dt_s) const;
 
