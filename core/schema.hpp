@@ -99,13 +99,17 @@ struct NumberBase : FieldBase<Self> {
   Self& In(schema::Range r) { range = r; return this->self(); }
 };
 
-struct NumberField : NumberBase<NumberField> {};
-inline NumberField Number(std::string_view key, double& value) {
-  NumberField f;
+/// A descriptor of kind F for `key`, pointing at `value` (what every factory below starts from).
+template <class F, class T>
+F MakeField(std::string_view key, T& value) {
+  F f;
   f.key = key;
   f.value = &value;
   return f;
 }
+
+struct NumberField : NumberBase<NumberField> {};
+inline NumberField Number(std::string_view key, double& value) { return MakeField<NumberField>(key, value); }
 
 /// Three numbers, each in `range`.
 template <class Self>
@@ -117,21 +121,11 @@ struct Vector3Base : FieldBase<Self> {
   Self& In(schema::Range r) { range = r; return this->self(); }
 };
 struct Vector3Field : Vector3Base<Vector3Field> {};
-inline Vector3Field Vector3(std::string_view key, std::array<double, 3>& value) {
-  Vector3Field f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline Vector3Field Vector3(std::string_view key, std::array<double, 3>& value) { return MakeField<Vector3Field>(key, value); }
 
 /// One number for all three entries, or a list of three (e.g. a per-rod limit).
 struct NumberOrVector3Field : Vector3Base<NumberOrVector3Field> {};
-inline NumberOrVector3Field NumberOrVector3(std::string_view key, std::array<double, 3>& value) {
-  NumberOrVector3Field f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline NumberOrVector3Field NumberOrVector3(std::string_view key, std::array<double, 3>& value) { return MakeField<NumberOrVector3Field>(key, value); }
 
 /// A 3×3 matrix, row-major, written as three rows or as its diagonal (three numbers).
 struct Matrix3Field : FieldBase<Matrix3Field> {
@@ -141,12 +135,7 @@ struct Matrix3Field : FieldBase<Matrix3Field> {
   Matrix3Field& Unit(schema::Unit u) { unit = u; return *this; }
   Matrix3Field& In(schema::Range r) { range = r; return *this; }
 };
-inline Matrix3Field Matrix3(std::string_view key, std::array<double, 9>& value) {
-  Matrix3Field f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline Matrix3Field Matrix3(std::string_view key, std::array<double, 9>& value) { return MakeField<Matrix3Field>(key, value); }
 
 struct IntegerField : FieldBase<IntegerField> {
   int* value{nullptr};
@@ -154,33 +143,18 @@ struct IntegerField : FieldBase<IntegerField> {
   long long hi{std::numeric_limits<int>::max()};
   IntegerField& In(long long l, long long h) { lo = l; hi = h; return *this; }
 };
-inline IntegerField Integer(std::string_view key, int& value) {
-  IntegerField f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline IntegerField Integer(std::string_view key, int& value) { return MakeField<IntegerField>(key, value); }
 
 /// A whole number 0 … 2⁶⁴ − 1 written in decimal digits (seeds).
 struct Unsigned64Field : FieldBase<Unsigned64Field> {
   std::uint64_t* value{nullptr};
 };
-inline Unsigned64Field Unsigned64(std::string_view key, std::uint64_t& value) {
-  Unsigned64Field f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline Unsigned64Field Unsigned64(std::string_view key, std::uint64_t& value) { return MakeField<Unsigned64Field>(key, value); }
 
 struct BoolField : FieldBase<BoolField> {
   bool* value{nullptr};
 };
-inline BoolField Bool(std::string_view key, bool& value) {
-  BoolField f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline BoolField Bool(std::string_view key, bool& value) { return MakeField<BoolField>(key, value); }
 
 struct StringField : FieldBase<StringField> {
   std::string* value{nullptr};
@@ -189,12 +163,7 @@ struct StringField : FieldBase<StringField> {
   StringField& Word() { word = true; return *this; }
   StringField& Path() { path = true; return *this; }
 };
-inline StringField String(std::string_view key, std::string& value) {
-  StringField f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline StringField String(std::string_view key, std::string& value) { return MakeField<StringField>(key, value); }
 
 /// A list of exactly `count` strings (the two lines of a TLE).
 struct StringsField : FieldBase<StringsField> {
@@ -202,9 +171,7 @@ struct StringsField : FieldBase<StringsField> {
   std::size_t count{0};
 };
 inline StringsField Strings(std::string_view key, std::vector<std::string>& value, std::size_t count) {
-  StringsField f;
-  f.key = key;
-  f.value = &value;
+  StringsField f = MakeField<StringsField>(key, value);
   f.count = count;
   return f;
 }
@@ -215,9 +182,7 @@ struct TimeField : FieldBase<TimeField> {
   std::string* text{nullptr};
 };
 inline TimeField Time(std::string_view key, UtcTime& value, std::string& text) {
-  TimeField f;
-  f.key = key;
-  f.value = &value;
+  TimeField f = MakeField<TimeField>(key, value);
   f.text = &text;
   return f;
 }
@@ -226,12 +191,7 @@ inline TimeField Time(std::string_view key, UtcTime& value, std::string& text) {
 struct AxesField : FieldBase<AxesField> {
   std::array<bool, 3>* value{nullptr};
 };
-inline AxesField Axes(std::string_view key, std::array<bool, 3>& value) {
-  AxesField f;
-  f.key = key;
-  f.value = &value;
-  return f;
-}
+inline AxesField Axes(std::string_view key, std::array<bool, 3>& value) { return MakeField<AxesField>(key, value); }
 
 /// One of the names of an enum's table (core/enum_names.hpp).
 template <class E>
@@ -241,9 +201,7 @@ struct EnumField : FieldBase<EnumField<E>> {
 };
 template <class E, std::size_t N>
 EnumField<E> Enum(std::string_view key, E& value, const std::array<EnumName<E>, N>& names) {
-  EnumField<E> f;
-  f.key = key;
-  f.value = &value;
+  EnumField<E> f = MakeField<EnumField<E>>(key, value);
   f.names = names;
   return f;
 }
@@ -257,9 +215,7 @@ struct ChoiceField : FieldBase<ChoiceField<Entry>> {
 };
 template <class Entry, std::size_t N>
 ChoiceField<Entry> Choice(std::string_view key, const Entry*& value, const std::array<Entry, N>& table) {
-  ChoiceField<Entry> f;
-  f.key = key;
-  f.value = &value;
+  ChoiceField<Entry> f = MakeField<ChoiceField<Entry>>(key, value);
   f.table = table;
   return f;
 }
@@ -271,9 +227,7 @@ struct NumberOrKeywordField : NumberBase<NumberOrKeywordField> {
 };
 inline NumberOrKeywordField NumberOrKeyword(std::string_view key, double& value, std::string_view keyword,
                                             bool& is_keyword) {
-  NumberOrKeywordField f;
-  f.key = key;
-  f.value = &value;
+  NumberOrKeywordField f = MakeField<NumberOrKeywordField>(key, value);
   f.keyword = keyword;
   f.is_keyword = &is_keyword;
   return f;
@@ -286,10 +240,7 @@ struct SectionField : FieldBase<SectionField<T>> {
 };
 template <class T>
 SectionField<T> Section(std::string_view key, T& value) {
-  SectionField<T> f;
-  f.key = key;
-  f.value = &value;
-  return f;
+  return MakeField<SectionField<T>>(key, value);
 }
 
 /// A section that may be absent: absent leaves the optional empty, and the echoes write it only when
@@ -300,10 +251,7 @@ struct OptionalSectionField : FieldBase<OptionalSectionField<T>> {
 };
 template <class T>
 OptionalSectionField<T> OptionalSection(std::string_view key, std::optional<T>& value) {
-  OptionalSectionField<T> f;
-  f.key = key;
-  f.value = &value;
-  return f;
+  return MakeField<OptionalSectionField<T>>(key, value);
 }
 
 /// A list of sections, each described by T::Describe; at least min_size entries when given.
@@ -315,13 +263,19 @@ struct ListField : FieldBase<ListField<T>> {
 };
 template <class T>
 ListField<T> List(std::string_view key, std::vector<T>& value) {
-  ListField<T> f;
-  f.key = key;
-  f.value = &value;
-  return f;
+  return MakeField<ListField<T>>(key, value);
 }
 
 // ---------------------------------------------------------------------------------------------------
+
+/// The descriptor kinds a visitor handles with a plain member function (the templated kinds — Enum,
+/// Choice, Section, OptionalSection, List — are member templates). Each visitor declares its
+/// handlers with MAGSIM_SCHEMA_SIMPLE_FIELDS(MAGSIM_SCHEMA_DECLARE_VISIT), so that a new kind is one
+/// line here and a compile error in every visitor that does not handle it yet.
+#define MAGSIM_SCHEMA_SIMPLE_FIELDS(X)                                                                          \
+  X(NumberField) X(Vector3Field) X(NumberOrVector3Field) X(Matrix3Field) X(IntegerField) X(Unsigned64Field) \
+  X(BoolField) X(StringField) X(StringsField) X(TimeField) X(AxesField) X(NumberOrKeywordField)
+#define MAGSIM_SCHEMA_DECLARE_VISIT(Kind) void operator()(const ::magsim::schema::Kind& f);
 
 /// Where cross-key rules report a broken rule. Keys are relative to the section the checker is bound
 /// to and may be dotted or indexed ("model.degree", "loops[1].name"). The YAML loader's checker turns

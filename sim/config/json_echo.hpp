@@ -23,18 +23,7 @@ class JsonEcho {
     value.Describe(echo);
   }
 
-  void operator()(const schema::NumberField& f);
-  void operator()(const schema::Vector3Field& f);
-  void operator()(const schema::NumberOrVector3Field& f);
-  void operator()(const schema::Matrix3Field& f);
-  void operator()(const schema::IntegerField& f);
-  void operator()(const schema::Unsigned64Field& f);
-  void operator()(const schema::BoolField& f);
-  void operator()(const schema::StringField& f);
-  void operator()(const schema::StringsField& f);
-  void operator()(const schema::TimeField& f);
-  void operator()(const schema::AxesField& f);
-  void operator()(const schema::NumberOrKeywordField& f);
+  MAGSIM_SCHEMA_SIMPLE_FIELDS(MAGSIM_SCHEMA_DECLARE_VISIT)
 
   template <class E>
   void operator()(const schema::EnumField<E>& f) {

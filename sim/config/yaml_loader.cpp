@@ -5,12 +5,34 @@
 #include "core/input_error.hpp"
 
 namespace magsim::config {
+namespace {
+
+// The same key, unit, range and rule as field `f` of another number kind, pointing at `value`: a
+// number-or-list and a number-or-keyword field are read through the plain kinds.
+template <class To, class From, class Value>
+To Retyped(const From& f, Value* value) {
+  To to;
+  to.key = f.key;
+  to.rule = f.rule;
+  to.unit = f.unit;
+  to.range = f.range;
+  to.value = value;
+  return to;
+}
+
+}  // namespace
 
 void YamlLoader::CheckRange(const std::string& key, double v, const schema::Range& range, const schema::Unit& unit,
                             std::string_view rule, bool list) {
   if (range.Contains(v)) return;
   if (!rule.empty()) reader().Fail(key, std::string(rule));
   reader().Fail(key, std::string(list ? "entries must be " : "must be ") + range.Text(unit.text));
+}
+
+bool YamlLoader::MarkAbsent(const std::string& key) {
+  if (reader().Has(key)) return false;
+  reader().Section(key);  // marks the key as read: an explicit null keeps the default
+  return true;
 }
 
 void YamlLoader::operator()(const schema::NumberField& f) {
@@ -28,10 +50,7 @@ void YamlLoader::operator()(const schema::NumberField& f) {
 void YamlLoader::operator()(const schema::Vector3Field& f) {
   if (Skip(f)) return;
   const std::string key(f.key);
-  if (!reader().Has(key)) {
-    reader().Section(key);
-    return;
-  }
+  if (MarkAbsent(key)) return;
   const std::vector<double> v = reader().NumberList(key, 3);
   for (int i = 0; i < 3; ++i) CheckRange(key, v[i], f.range, f.unit, f.rule, true);
   for (int i = 0; i < 3; ++i) (*f.value)[i] = v[i] * f.unit.to_si;
@@ -42,23 +61,11 @@ void YamlLoader::operator()(const schema::NumberOrVector3Field& f) {
   const std::string key(f.key);
   if (!reader().IsList(key)) {
     double one = (*f.value)[0];
-    schema::NumberField scalar;
-    scalar.key = f.key;
-    scalar.value = &one;
-    scalar.unit = f.unit;
-    scalar.range = f.range;
-    scalar.rule = f.rule;
-    (*this)(scalar);
+    (*this)(Retyped<schema::NumberField>(f, &one));
     *f.value = {one, one, one};
     return;
   }
-  schema::Vector3Field list;
-  list.key = f.key;
-  list.value = f.value;
-  list.unit = f.unit;
-  list.range = f.range;
-  list.rule = f.rule;
-  (*this)(list);
+  (*this)(Retyped<schema::Vector3Field>(f, f.value));
 }
 
 void YamlLoader::operator()(const schema::Matrix3Field& f) {
@@ -118,20 +125,14 @@ void YamlLoader::operator()(const schema::StringField& f) {
 void YamlLoader::operator()(const schema::StringsField& f) {
   if (Skip(f)) return;
   const std::string key(f.key);
-  if (!reader().Has(key)) {
-    reader().Section(key);
-    return;
-  }
+  if (MarkAbsent(key)) return;
   *f.value = reader().Strings(key, f.count);
 }
 
 void YamlLoader::operator()(const schema::TimeField& f) {
   if (Skip(f)) return;
   const std::string key(f.key);
-  if (!reader().Has(key)) {
-    reader().Section(key);
-    return;
-  }
+  if (MarkAbsent(key)) return;
   const std::string text = reader().String(key, "");
   try {
     *f.value = ParseUtcIso8601(text, key);
@@ -144,10 +145,7 @@ void YamlLoader::operator()(const schema::TimeField& f) {
 void YamlLoader::operator()(const schema::AxesField& f) {
   if (Skip(f)) return;
   const std::string key(f.key);
-  if (!reader().Has(key)) {
-    reader().Section(key);
-    return;
-  }
+  if (MarkAbsent(key)) return;
   const std::vector<std::string> axes = reader().StringList(key, {});
   reader().Require(!axes.empty(), key, "needs at least one of x, y, z");
   std::array<bool, 3> set{false, false, false};
@@ -168,13 +166,7 @@ void YamlLoader::operator()(const schema::NumberOrKeywordField& f) {
     reader().String(key, "");
     return;
   }
-  schema::NumberField number;
-  number.key = f.key;
-  number.value = f.value;
-  number.unit = f.unit;
-  number.range = f.range;
-  number.rule = f.rule;
-  (*this)(number);
+  (*this)(Retyped<schema::NumberField>(f, f.value));
 }
 
 }  // namespace magsim::config

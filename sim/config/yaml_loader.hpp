@@ -43,18 +43,7 @@ class YamlLoader {
     Finish(value);
   }
 
-  void operator()(const schema::NumberField& f);
-  void operator()(const schema::Vector3Field& f);
-  void operator()(const schema::NumberOrVector3Field& f);
-  void operator()(const schema::Matrix3Field& f);
-  void operator()(const schema::IntegerField& f);
-  void operator()(const schema::Unsigned64Field& f);
-  void operator()(const schema::BoolField& f);
-  void operator()(const schema::StringField& f);
-  void operator()(const schema::StringsField& f);
-  void operator()(const schema::TimeField& f);
-  void operator()(const schema::AxesField& f);
-  void operator()(const schema::NumberOrKeywordField& f);
+  MAGSIM_SCHEMA_SIMPLE_FIELDS(MAGSIM_SCHEMA_DECLARE_VISIT)
 
   template <class E>
   void operator()(const schema::EnumField<E>& f) {
@@ -172,6 +161,8 @@ class YamlLoader {
     return false;
   }
   void Remember(std::string_view key) { inactive_.emplace(std::string(key), std::string(inactive_label_)); }
+  /// True (the key marked as read) when the key is absent or null.
+  bool MarkAbsent(const std::string& key);
   void CheckRange(const std::string& key, double v, const schema::Range& range, const schema::Unit& unit,
                   std::string_view rule, bool list);
 
