@@ -23,6 +23,7 @@
 #include "dynamics/actuators.hpp"
 #include "dynamics/disturbances/disturbance_config.hpp"
 #include "dynamics/spacecraft_config.hpp"
+#include "environment/environment_config.hpp"
 #include "environment/field_spec.hpp"
 #include "orbits/orbit_config.hpp"
 #include "sensors/sensors_config.hpp"
@@ -104,6 +105,7 @@ struct ScenarioConfig {
   SensorsConfig sensors;
   DisturbanceConfig disturbances;
   FieldConfig field;
+  EnvironmentConfig environment;       ///< shadow model (and, with the stages that need it, the Sun)
   std::vector<LoopConfig> loops;
   FlightModesConfig flight;
   std::string penalty_reference{"igrf"};  ///< penalty.reference: the loop the others are compared with
@@ -131,6 +133,7 @@ struct ScenarioConfig {
     v(Section("sensors", sensors));
     v(Section("disturbances", disturbances));
     v(Section("field", field));
+    v(Section("environment", environment));
     v(List("loops", loops).MinSize(1).Rule("needs at least one loop {name, actuation, model}")
           .Doc("the loops flown side by side"));
     v(List("modes", flight.modes).Doc("flight modes flown in order by every loop; absent = one pd mode"));

@@ -40,7 +40,12 @@ std::unique_ptr<ControlLaw> MakeLaw(const LoopBuildContext& b, const LoopConfig&
                                RodsOf(c.actuators)};
   if (!c.FliesFlightModes()) return LawNamed("pd").make(law_context);
   std::vector<ModeSpec> specs = c.flight.modes;
-  if (specs.empty()) specs.push_back(ModeSpec{"pd", &LawNamed("pd")});  // only `unloading`: one pd mode
+  if (specs.empty()) {  // only `unloading`: one pd mode
+    ModeSpec pd;
+    pd.name = "pd";
+    pd.law = &LawNamed("pd");
+    specs.push_back(pd);
+  }
   std::vector<std::unique_ptr<ControlLaw>> laws;
   for (const ModeSpec& m : specs) laws.push_back(m.law->make(law_context));
   // Unloading acts on a wheel: an ideal loop has none.

@@ -5,6 +5,7 @@
 #include "core/time.hpp"
 #include "core/check.hpp"
 #include "core/constants.hpp"
+#include "environment/shadow.hpp"
 
 namespace magsim {
 
@@ -48,6 +49,10 @@ void LoopEnvironment::Update(long long k, bool control_sample) {
   sample_.r_E_m = sample_.R_IE.transpose() * s.r_I_m;
   sample_.arg_latitude_rad = s.arg_latitude_rad;
   B_true_I_ = truth_.Field_I_T(sample_);
+  if (sun_enabled_) {
+    sun_ = LowPrecisionSunPosition(config_.epoch.PlusSeconds(t));
+    illuminated_fraction_ = IlluminatedFraction(config_.environment.shadow, sample_.r_I_m, sun_.r_Sun_I_m);
+  }
   if (control_sample) {
     w_OI_O_ = orbit_->AngularVelocity_OI_O(s);
     for (std::size_t j = 0; j < models_.size(); ++j) model_field_I_[j] = models_[j]->Field_I_T(sample_);

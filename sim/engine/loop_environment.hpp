@@ -12,6 +12,7 @@
 
 #include "orbits/orbit_propagator.hpp"
 #include "environment/field_source.hpp"
+#include "environment/sun.hpp"
 #include "sim/config/scenario_config.hpp"
 
 namespace magsim {
@@ -33,6 +34,15 @@ class LoopEnvironment {
   const Eigen::Vector3d* ModelField_I(const FieldSpec& spec);
   /// The FieldSource behind a pointer returned by ModelField_I.
   const FieldSource& SourceOf(const Eigen::Vector3d* field) const;
+
+  /// From now on every Update also computes the Sun and the illuminated fraction (section
+  /// `environment`); called by the loop builder when a configured stage reads them.
+  void EnableSun() { sun_enabled_ = true; }
+  bool sun_enabled() const { return sun_enabled_; }
+  /// The Sun seen from the Earth's centre in I at the current step (valid when sun_enabled()).
+  const SunPosition& sun() const { return sun_; }
+  /// The satellite's illuminated fraction ν ∈ [0, 1] at the current step (1 when the Sun is off).
+  double illuminated_fraction() const { return illuminated_fraction_; }
 
   /// Advances to step k (t = k·step): orbit sample and truth always, models when control_sample.
   void Update(long long k, bool control_sample);
@@ -57,6 +67,9 @@ class LoopEnvironment {
   std::vector<Eigen::Vector3d> model_field_I_;
   OrbitSample sample_;
   double time_s_{0.0};
+  bool sun_enabled_{false};
+  SunPosition sun_{Eigen::Vector3d::Zero(), 0.0};
+  double illuminated_fraction_{1.0};
 };
 
 }  // namespace magsim

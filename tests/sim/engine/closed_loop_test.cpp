@@ -8,6 +8,9 @@
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
 #include "sim/engine/closed_loop.hpp"
+#include "sim/engine/loop_environment.hpp"
+#include "environment/shadow.hpp"
+#include "environment/sun.hpp"
 #include "tests/support/loop_samples.hpp"
 #include "sim/outputs/run_writer.hpp"
 #include "sim/outputs/run_outputs.hpp"
@@ -225,6 +228,27 @@ TEST(ClosedLoop, CheckReportsWhatTheRunUses) {
   }
   EXPECT_THROW(CheckScenario(Short({"epoch=2021-01-01T00:00:00Z"})), InputError);
   EXPECT_THROW(CheckScenario(Short({"spacecraft.inertia_kgm2=[30, -40, 20]"})), InputError);
+}
+
+// Wiring (truth: the ephemeris and shadow functions called directly at the same instant and place):
+// with the Sun enabled, every step carries the Sun of epoch + t and the shadow model the section
+// `environment.shadow` names; without it the fraction stays 1 and nothing is computed.
+TEST(LoopEnvironmentSun, EnabledStepsCarryTheEphemerisAndTheConfiguredShadow) {
+  for (const char* model : {"conical", "cylindrical"}) {
+    const ScenarioConfig c = Short({std::string("environment.shadow=") + model});
+    LoopEnvironment env(c);
+    env.Update(7, true);
+    EXPECT_FALSE(env.sun_enabled());
+    EXPECT_EQ(env.illuminated_fraction(), 1.0);
+    env.EnableSun();
+    for (long long k = 0; k < c.StepCount(); k += 50) {
+      env.Update(k, false);
+      const SunPosition expected = LowPrecisionSunPosition(c.epoch.PlusSeconds(static_cast<double>(k) * c.step_s));
+      EXPECT_EQ(env.sun().r_Sun_I_m, expected.r_Sun_I_m);
+      EXPECT_EQ(env.illuminated_fraction(),
+                IlluminatedFraction(c.environment.shadow, env.sample().r_I_m, expected.r_Sun_I_m));
+    }
+  }
 }
 
 }  // namespace

@@ -117,9 +117,13 @@ TEST(EngineStages, TheOnboardFieldIsTheModelRotatedWithTheEstimateOrTheReading) 
     L.B_model_I = &B_model_I;
     L.measurement.B_used_B_T = Eigen::Vector3d::Constant(std::nan(""));
     L.Sample(t.Sample(), Eigen::Vector3d(1, 2, 3), 0.0);
-    if (field == OnboardField::kModel) EXPECT_EQ(recorder.seen.B_used_B_T, Eigen::Vector3d(t.R_BI * B_model_I));
-    if (field == OnboardField::kMagnetometer) EXPECT_EQ(recorder.seen.B_used_B_T, t.B);
-    if (field == OnboardField::kNone) EXPECT_TRUE(recorder.seen.B_used_B_T.array().isNaN().all());
+    if (field == OnboardField::kModel) {
+      EXPECT_EQ(recorder.seen.B_used_B_T, Eigen::Vector3d(t.R_BI * B_model_I));
+    } else if (field == OnboardField::kMagnetometer) {
+      EXPECT_EQ(recorder.seen.B_used_B_T, t.B);
+    } else {
+      EXPECT_TRUE(recorder.seen.B_used_B_T.array().isNaN().all());
+    }
     // The ideal loop's allocation commands no dipole and no wheel torque of its own.
     EXPECT_EQ(L.allocation.m_B_Am2, Eigen::Vector3d::Zero());
     EXPECT_EQ(L.allocation.tau_wheel_Nm, 0.0);
