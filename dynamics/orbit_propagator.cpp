@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
 
 namespace magsim {
@@ -47,17 +48,14 @@ class Sgp4Propagator final : public OrbitPropagator {
  public:
   Sgp4Propagator(const TwoLineElements& tle, UtcTime run_epoch, const std::string& where)
       : sgp4_(tle, where),
+        run_epoch_(run_epoch),
         offset_min_((run_epoch.seconds_since_j2000 - tle.epoch.seconds_since_j2000) / 60.0),
         where_(where) {}
   OrbitState At(double t_s) override {
     const Sgp4State s = sgp4_.Propagate(offset_min_ + t_s / 60.0);
-    if (s.error != Sgp4Error::kNone) {
-      std::ostringstream os;
-      os << where_ << ": SGP4 fails " << offset_min_ + t_s / 60.0 << " min after the TLE epoch (t = " << t_s
-         << " s into the run): " << Sgp4ErrorText(s.error);
-      throw InputError(os.str());
-    }
+    if (s.error != Sgp4Error::kNone) Fail(t_s, Sgp4ErrorText(s.error));
     const Eigen::Vector3d r = s.r_TEME_km * 1e3, v = s.v_TEME_km_s * 1e3;
+    if (const std::string shell = OrbitShellViolation(r); !shell.empty()) Fail(t_s, shell);
     return {r, v, ArgumentOfLatitude_rad(r, v)};
   }
   // SGP4 gives no acceleration: the plane's turning rate uses point mass + J2, its dominant part
@@ -68,12 +66,37 @@ class Sgp4Propagator final : public OrbitPropagator {
   std::string Label() const override { return "tle (SGP4)"; }
 
  private:
+  [[noreturn]] void Fail(double t_s, const std::string& why) const {
+    std::ostringstream os;
+    os << where_ << ": at t = " << t_s << " s into the run (" << FormatUtcIso8601(run_epoch_.PlusSeconds(t_s)) << ", "
+       << offset_min_ + t_s / 60.0 << " min after the TLE epoch): " << why;
+    throw InputError(os.str());
+  }
+
   Sgp4 sgp4_;
+  UtcTime run_epoch_;
   double offset_min_;
   std::string where_;
 };
 
 }  // namespace
+
+std::string OrbitShellViolation(const Eigen::Vector3d& r_I_m) {
+  const double altitude_m = r_I_m.norm() - kOrbitReferenceRadius_m;
+  const auto km = [](double m) {
+    std::ostringstream os;
+    os << m / 1e3;
+    return os.str();
+  };
+  if (!(altitude_m > kMinOrbitAltitude_m)) {
+    return "altitude " + km(altitude_m) + " km: below the 100 km floor of the orbit shell (the satellite decays)";
+  }
+  if (!(altitude_m < kMaxOrbitAltitude_m)) {
+    return "altitude " + km(altitude_m) + " km: beyond the 40000 km ceiling of the orbit shell (an unphysical SGP4 "
+           "solution, e.g. from a large B* drag term)";
+  }
+  return "";
+}
 
 Eigen::Vector3d w_OI_O(const Eigen::Vector3d& r, const Eigen::Vector3d& v, const Eigen::Vector3d& a) {
   const Eigen::Vector3d h = r.cross(v);

@@ -33,6 +33,16 @@ struct OrbitState {
 /// Precondition: r × v ≠ 0 (as for R_OI).
 Eigen::Vector3d w_OI_O(const Eigen::Vector3d& r_I_m, const Eigen::Vector3d& v_I_m_s, const Eigen::Vector3d& a_I_m_s2);
 
+/// The shell every orbit must stay in, the range the circular and Keplerian orbits are given in:
+/// altitude |r| − 6378.137 km strictly between 100 km (below it drag ends a real orbit within hours:
+/// the satellite decays) and 40 000 km (beyond it magsim's field and frames are not meant to be used).
+inline constexpr double kMinOrbitAltitude_m = 100e3;
+inline constexpr double kMaxOrbitAltitude_m = 40000e3;
+
+/// "" when r is inside the shell, else the broken rule with the altitude, e.g. "altitude 87.2 km:
+/// below the 100 km floor of the orbit shell (the orbit decays)".
+std::string OrbitShellViolation(const Eigen::Vector3d& r_I_m);
+
 /// Argument of latitude of r in the plane of r and v: atan2(r_z |h|, r·N), N = ẑ × h (node line);
 /// for an equatorial orbit (N = 0) measured from x_I.
 double ArgumentOfLatitude_rad(const Eigen::Vector3d& r_I_m, const Eigen::Vector3d& v_I_m_s);
@@ -41,7 +51,9 @@ class OrbitPropagator {
  public:
   virtual ~OrbitPropagator() = default;
   /// State at t_s seconds after the run's epoch; non-decreasing t is the fast path. Throws InputError
-  /// only for SGP4 errors (decay, eccentricity out of range), naming the time.
+  /// only for SGP4: an SGP4 error (decay, eccentricity out of range) or a state outside the orbit
+  /// shell (OrbitShellViolation: SGP4 flies a large B* to 1e16 km without an error code), naming
+  /// the satellite and the time (seconds into the run, minutes after the TLE epoch, UTC).
   virtual OrbitState At(double t_s) = 0;
   /// w_OI_O at a state this propagator returned.
   virtual Eigen::Vector3d AngularVelocity_OI_O(const OrbitState& s) const = 0;
@@ -52,7 +64,8 @@ class OrbitPropagator {
 std::unique_ptr<OrbitPropagator> MakeCircularPropagator(const CircularOrbitParameters& p);
 std::unique_ptr<OrbitPropagator> MakeKeplerianPropagator(const KeplerianElements& elements, bool with_j2);
 /// SGP4 from `tle`, with t = 0 at `run_epoch` (t_since = run_epoch − TLE epoch + t). `where` names
-/// the TLE in errors. Throws InputError for deep-space sets and errors at the TLE epoch.
+/// the TLE (the satellite) in errors. Throws InputError for deep-space sets (SDP4) and errors at the
+/// TLE epoch.
 std::unique_ptr<OrbitPropagator> MakeSgp4Propagator(const TwoLineElements& tle, UtcTime run_epoch,
                                                     const std::string& where);
 

@@ -3,10 +3,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 
 namespace magsim {
 namespace {
@@ -210,72 +211,145 @@ TwoLineElements ParseTle(std::string_view line1_in, std::string_view line2_in, c
   return t;
 }
 
-std::vector<TwoLineElements> ParseTleCatalog(std::string_view text, const std::string& source) {
-  std::vector<TwoLineElements> out;
-  std::vector<std::pair<std::string_view, int>> lines;  // non-blank lines with their 1-based numbers
-  int number = 0;
-  while (!text.empty()) {
-    const std::size_t end = text.find('\n');
-    const std::string_view line = text.substr(0, end);
-    ++number;
-    if (!Trim(line).empty()) lines.emplace_back(line, number);
-    if (end == std::string_view::npos) break;
-    text.remove_prefix(end + 1);
-  }
-  auto where = [&](int n) { return source + ":" + std::to_string(n); };
-  for (std::size_t i = 0; i < lines.size();) {
-    std::string name;
-    if (lines[i].first.substr(0, 2) != "1 ") {
-      // A name line ("0 " prefix allowed, as some catalogues write it).
-      std::string_view n = Trim(lines[i].first);
-      if (n.size() > 2 && n.substr(0, 2) == "0 ") n = Trim(n.substr(2));
-      if (n.size() > 69) Fail(where(lines[i].second), "name line longer than 69 characters (expected a TLE name or line 1)");
-      name = std::string(n);
-      ++i;
-      if (i >= lines.size() || lines[i].first.substr(0, 2) != "1 ") {
-        Fail(where(i < lines.size() ? lines[i].second : lines[i - 1].second),
-             "expected TLE line 1 after the name line \"" + name + "\"");
+namespace {
+
+// The non-blank lines of a catalogue one at a time, with their 1-based numbers.
+class CatalogLines {
+ public:
+  explicit CatalogLines(std::string_view text) : text_(text) { Advance(); }
+  bool done() const { return !has_; }
+  std::string_view line() const { return line_; }
+  int number() const { return number_; }
+  void Advance() {
+    has_ = false;
+    while (!text_.empty()) {
+      const std::size_t end = text_.find('\n');
+      line_ = text_.substr(0, end);
+      ++number_;
+      text_.remove_prefix(end == std::string_view::npos ? text_.size() : end + 1);
+      if (!Trim(line_).empty()) {
+        has_ = true;
+        return;
       }
     }
-    if (i + 1 >= lines.size()) Fail(where(lines[i].second), "TLE line 1 without a line 2");
-    if (out.size() >= kMaxTleEntries) Fail(where(lines[i].second), "more than 100000 entries");
-    TwoLineElements t = ParseTle(lines[i].first, lines[i + 1].first, where(lines[i].second), where(lines[i + 1].second));
-    t.name = name;
+  }
+
+ private:
+  std::string_view text_;
+  std::string_view line_;
+  int number_{0};
+  bool has_{false};
+};
+
+bool IsLine1(std::string_view line) { return line.substr(0, 2) == "1 "; }
+
+}  // namespace
+
+std::vector<TwoLineElements> ParseTleCatalog(std::string_view text, const std::string& source) {
+  std::vector<TwoLineElements> out;
+  auto where = [&](int n) { return source + ":" + std::to_string(n); };
+  CatalogLines lines(text);
+  int last_number = 0;
+  while (!lines.done()) {
+    std::string name;
+    if (!IsLine1(lines.line())) {
+      // A name line ("0 " prefix allowed, as some catalogues write it).
+      std::string_view n = Trim(lines.line());
+      if (n.size() > 2 && n.substr(0, 2) == "0 ") n = Trim(n.substr(2));
+      if (n.size() > 69) Fail(where(lines.number()), "name line longer than 69 characters (expected a TLE name or line 1)");
+      name = std::string(n);
+      last_number = lines.number();
+      lines.Advance();
+      if (lines.done() || !IsLine1(lines.line())) {
+        Fail(where(lines.done() ? last_number : lines.number()),
+             "expected TLE line 1 after the name line " + QuoteForMessage(name));
+      }
+    }
+    const std::string_view line1 = lines.line();
+    const int number1 = lines.number();
+    lines.Advance();
+    if (lines.done()) Fail(where(number1), "TLE line 1 without a line 2");
+    if (out.size() >= kMaxTleEntries) Fail(where(number1), "more than 100000 entries");
+    TwoLineElements t = ParseTle(line1, lines.line(), where(number1), where(lines.number()));
+    t.name = std::move(name);
+    t.line_number = number1;
     out.push_back(std::move(t));
-    i += 2;
+    lines.Advance();
   }
   if (out.empty()) Fail(source, "holds no element set");
   return out;
 }
 
 std::vector<TwoLineElements> ReadTleFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the TLE file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the TLE file");
-  const std::string text = buffer.str();
-  if (text.size() > 64u * 1024u * 1024u) throw InputError(path + ": larger than 64 MiB: not a TLE catalogue");
-  return ParseTleCatalog(text, path);
+  return ParseTleCatalog(ReadInputFile(path, kMaxInputFileBytes, "TLE file"), ClipForMessage(path));
 }
+
+std::shared_ptr<const TleCatalog> ReadTleCatalog(const std::string& path) {
+  // A few files at most per process (a scenario's, a campaign's): the oldest is dropped beyond that.
+  constexpr std::size_t kCachedFiles = 8;
+  struct Cached {
+    FileStamp stamp;
+    std::shared_ptr<const TleCatalog> catalog;
+  };
+  static std::mutex mutex;
+  static std::vector<std::pair<std::string, Cached>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  FileStamp now;
+  if (StampOfFile(path, &now)) {
+    for (const auto& [cached_path, c] : cache) {
+      if (cached_path == path && c.stamp == now) return c.catalog;
+    }
+  }
+  FileStamp read_stamp;
+  auto catalog = std::make_shared<TleCatalog>();
+  catalog->path = path;
+  catalog->entries =
+      ParseTleCatalog(ReadInputFile(path, kMaxInputFileBytes, "TLE file", &read_stamp), ClipForMessage(path));
+  for (std::size_t i = 0; i < catalog->entries.size(); ++i) {
+    const std::string& name = catalog->entries[i].name;
+    catalog->first_of_name.emplace(name, i);
+    ++catalog->count_of_name[name];
+  }
+  std::erase_if(cache, [&](const auto& entry) { return entry.first == path; });
+  if (cache.size() >= kCachedFiles) cache.erase(cache.begin());
+  cache.push_back({path, {read_stamp, catalog}});
+  return catalog;
+}
+
+namespace {
+
+[[noreturn]] void NotFound(const std::vector<TwoLineElements>& catalog, const std::string& name, const std::string& where,
+                           std::size_t count) {
+  std::string names;
+  for (std::size_t i = 0; i < catalog.size() && i < 10; ++i) names += (i ? ", " : "") + QuoteForMessage(catalog[i].name);
+  if (catalog.size() > 10) names += ", …";
+  throw InputError(where + " = " + QuoteForMessage(name) + ": " +
+                   (count == 0 ? "no entry of that name in the TLE file (names: " + names + ")"
+                               : "the TLE file holds " + std::to_string(count) + " entries of that name"));
+}
+
+}  // namespace
 
 const TwoLineElements& FindTle(const std::vector<TwoLineElements>& catalog, const std::string& name,
                                const std::string& where) {
   const TwoLineElements* found = nullptr;
-  int count = 0;
+  std::size_t count = 0;
   for (const TwoLineElements& t : catalog) {
     if (t.name == name) {
       found = &t;
       ++count;
     }
   }
-  if (count == 1) return *found;
-  std::string names;
-  for (std::size_t i = 0; i < catalog.size() && i < 10; ++i) names += (i ? ", \"" : "\"") + catalog[i].name + "\"";
-  if (catalog.size() > 10) names += ", …";
-  throw InputError(where + " = \"" + name + "\": " +
-                   (count == 0 ? "no entry of that name in the TLE file (names: " + names + ")"
-                               : "the TLE file holds " + std::to_string(count) + " entries of that name"));
+  if (count != 1) NotFound(catalog, name, where, count);
+  return *found;
+}
+
+const TwoLineElements& FindTle(const TleCatalog& catalog, const std::string& name, const std::string& where) {
+  const auto count = catalog.count_of_name.find(name);
+  if (count == catalog.count_of_name.end() || count->second != 1) {
+    NotFound(catalog.entries, name, where, count == catalog.count_of_name.end() ? 0 : count->second);
+  }
+  return catalog.entries[catalog.first_of_name.at(name)];
 }
 
 }  // namespace magsim

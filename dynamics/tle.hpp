@@ -11,8 +11,11 @@
 /// blanks are dropped first), start with "1 " / "2 ", carry its modulo-10 checksum in column 69
 /// (digits count their value, '-' counts 1), agree on the catalogue number, and hold numbers where
 /// the columns say. The eccentricity field is 7 digits with an implied "0.", so 0 ≤ e < 1 by form.
+#include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "fieldmodels/time.hpp"
@@ -22,6 +25,7 @@ namespace magsim {
 struct TwoLineElements {
   std::string name;                 ///< name line of a 3-line file ("" for a bare pair)
   std::string line1, line2;         ///< the two lines as given (69 characters each)
+  int line_number{0};               ///< line of line 1 in its catalogue (0 for a pair given inline) [-]
   int catalog_number{0};            ///< NORAD number, columns 3–7 [-]
   UtcTime epoch;                    ///< epoch of the mean elements [UTC]
   double mean_motion_dot_rev_day2{0.0};   ///< n-dot / 2 (not used by SGP4) [rev/day²]
@@ -46,16 +50,33 @@ TwoLineElements ParseTle(std::string_view line1, std::string_view line2, const s
 
 /// Parses a whole catalogue: 3-line entries (name, line 1, line 2) or bare 2-line pairs, blank lines
 /// ignored. `source` names the text in messages (`source:line: rule`). Throws InputError for a bad
-/// line, a missing line 2, or an empty catalogue. At most kMaxTleEntries entries.
+/// line, a missing line 2, or an empty catalogue. At most kMaxTleEntries entries. One pass over the
+/// text, no per-line index: linear in its size.
 std::vector<TwoLineElements> ParseTleCatalog(std::string_view text, const std::string& source);
 inline constexpr std::size_t kMaxTleEntries = 100000;
 
-/// Reads and parses `path` (ParseTleCatalog); InputError when it cannot be read.
+/// Reads (ReadInputFile: a regular file of at most 64 MiB) and parses `path` (ParseTleCatalog).
 std::vector<TwoLineElements> ReadTleFile(const std::string& path);
 
+/// A parsed catalogue file with an index of its names, for lookups in constant time.
+struct TleCatalog {
+  std::string path;                                ///< as read
+  std::vector<TwoLineElements> entries;            ///< in file order
+  std::unordered_map<std::string, std::size_t> first_of_name;  ///< name → index of its first entry
+  std::unordered_map<std::string, std::size_t> count_of_name;  ///< name → entries of that name
+};
+
+/// The catalogue in `path`, read and parsed once per process while the file stays the same (device,
+/// inode, size and modification time, checked by a stat at every call): every run of a Monte Carlo
+/// campaign, and every value of its `tle_catalog` dispersion, looks its entry up in the one parse
+/// instead of reading the file again. Thread-safe. Throws InputError as ReadTleFile.
+std::shared_ptr<const TleCatalog> ReadTleCatalog(const std::string& path);
+
 /// The entry whose name (trimmed) equals `name`; InputError naming `where` and listing up to ten names
-/// when there is none or more than one.
+/// when there is none or more than one. Names are quoted clipped (ClipForMessage).
 const TwoLineElements& FindTle(const std::vector<TwoLineElements>& catalog, const std::string& name,
                                const std::string& where);
+/// The same lookup through the catalogue's index.
+const TwoLineElements& FindTle(const TleCatalog& catalog, const std::string& name, const std::string& where);
 
 }  // namespace magsim

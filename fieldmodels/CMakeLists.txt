@@ -2,6 +2,7 @@ add_library(magsim_fieldmodels
   time.cpp
   coefficients.cpp
   coefficient_files.cpp
+  input_file.cpp
   model_catalog.cpp
   spherical_harmonic.cpp
   field_model.cpp

@@ -5,13 +5,14 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "constants.hpp"
 #include "field_model.hpp"
 #include "input_error.hpp"
+#include "input_file.hpp"
 
 namespace magsim {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 // Reads lines, strips CR, remembers the line number for messages.
 class LineReader {
  public:
-  LineReader(std::istream& in, std::string path) : in_(in), path_(std::move(path)) {}
+  LineReader(std::istream& in, const std::string& path) : in_(in), path_(ClipForMessage(path)) {}
 
   // Next line that is neither blank nor (if skip_comments) a `#` comment; nullopt at end of file.
   std::optional<std::vector<std::string_view>> NextRow(bool skip_comments) {
@@ -270,15 +271,15 @@ CoefficientModel ReadCof(std::istream& in, const std::string& path, const std::s
 }
 
 CoefficientModel ReadCoefficientFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open coefficient file");
+  std::istringstream in(ReadInputFile(path, kMaxInputFileBytes, "coefficient file"));
   const std::filesystem::path p(path);
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::toupper(c); });
   const std::string name = p.stem().string();
   if (ext == ".SHC") return ReadShc(in, path, name);
   if (ext == ".COF") return ReadCof(in, path, name);
-  throw InputError(path + ": unknown coefficient file type " + QuoteForMessage(ext) + " (expected .SHC or .COF)");
+  throw InputError(ClipForMessage(path) + ": unknown coefficient file type " + QuoteForMessage(ext) +
+                   " (expected .SHC or .COF)");
 }
 
 }  // namespace magsim

@@ -1,21 +1,23 @@
 #include "field_command.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <functional>
+#include <sstream>
 #include <vector>
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/frames.hpp"
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 #include "fieldmodels/model_catalog.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/general_format.hpp"
-#include "sim/io/interrupt.hpp"
 #include "sim/studies/truncation_error.hpp"
 
 namespace magsim {
@@ -127,7 +129,7 @@ void WriteOutput(const std::string& path, const std::function<void(std::ostream&
 void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::string& input_name,
                      std::ostream& out) {
   if (o.coords != "geodetic" && o.coords != "geocentric") {
-    throw InputError("--coords " + o.coords + ": must be geodetic or geocentric");
+    throw InputError("--coords " + ClipForMessage(o.coords) + ": must be geodetic or geocentric");
   }
   if (o.degree != 0 && !o.kind.empty()) throw InputError("--degree and --kind are mutually exclusive");
   const bool geodetic = o.coords == "geodetic";
@@ -145,7 +147,7 @@ void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::
     try {
       return TruncationDegree(kind, o.degree, model->max_degree());
     } catch (const InputError& e) {
-      throw InputError(truncation_flag + ": " + e.what() + " (" + model->source_path() + ")");
+      throw InputError(truncation_flag + ": " + e.what() + " (" + ClipForMessage(model->source_path()) + ")");
     }
   }();
   GeomagneticField field(model, kind, degree,
@@ -257,7 +259,7 @@ void AddFieldSubcommand(CLI::App& app) {
   cmd->add_option("--model", options->model, "Model name (IGRF12, IGRF13, IGRF14, WMM2010 … WMM2025) or a .SHC/.COF path")
       ->required();
   auto* degree = cmd->add_option("--degree", options->degree, "Truncate the expansion at degree N");
-  cmd->add_option("--kind", options->kind, "Named truncation: centered_dipole, dipole, quadrupole, octupole, sedecimupole")
+  auto* kind = cmd->add_option("--kind", options->kind, "Named truncation: centered_dipole, dipole, quadrupole, octupole, sedecimupole")
       ->excludes(degree);
   cmd->add_option("--coords", options->coords, "Input coordinates: geodetic (default) or geocentric")
       ->check(CLI::IsMember({"geodetic", "geocentric"}));
@@ -284,10 +286,14 @@ void AddFieldSubcommand(CLI::App& app) {
   cmd->add_option("--step-s", recommend->step_s,
                   "--recommend-degree: sample step [s] (10; at most 1e6 samples over --orbits)")
       ->needs(rec);
-  cmd->callback([options, recommend, recommend_flag] {
+  cmd->callback([options, recommend, recommend_flag, degree, kind] {
+    // Given means given: `--degree 0` or `--kind ''` is refused, not taken for "the full model".
+    if (degree->count() > 0 && options->degree < 1) {
+      throw InputError("--degree " + std::to_string(options->degree) + ": must be ≥ 1");
+    }
+    if (kind->count() > 0 && options->kind.empty()) throw InputError("--kind '': name a truncation (omit --kind for the full model)");
     // Ctrl-C ends the command at once (it may be blocked reading stdin) and removes the temporary
-    // of --output first.
-    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
+    // of --output first: main() installs that.
     if (*recommend_flag) {
       recommend->model = options->model;
       recommend->data_dir = options->data_dir;
@@ -298,16 +304,13 @@ void AddFieldSubcommand(CLI::App& app) {
                 << FormatDouble(recommend->max_error_nT) << " nT)\n";
       return;
     }
-    std::ifstream file;
-    std::istream* in = &std::cin;
-    std::string input_name = "<stdin>";
-    if (options->input != "-") {
-      file.open(options->input, std::ios::binary);
-      if (!file) throw InputError(options->input + ": cannot open input file");
-      in = &file;
-      input_name = options->input;
-    }
-    WriteOutput(options->output, [&](std::ostream& out) { RunFieldCommand(*options, *in, input_name, out); });
+    // Read whole and bounded, a file (regular only) or standard input alike: /dev/zero or an endless
+    // pipe is refused at the cap instead of exhausting memory.
+    const bool from_stdin = options->input == "-";
+    const std::string input_name = from_stdin ? "<stdin>" : ClipForMessage(options->input);
+    std::istringstream in(from_stdin ? ReadInputDescriptor(STDIN_FILENO, kMaxInputFileBytes, input_name, "input CSV")
+                                     : ReadInputFile(options->input, kMaxInputFileBytes, "input CSV"));
+    WriteOutput(options->output, [&](std::ostream& out) { RunFieldCommand(*options, in, input_name, out); });
   });
 }
 

@@ -19,6 +19,9 @@
 #include "sim/io/version.hpp"
 
 int main(int argc, char** argv) {
+  // First of all: a signal in any phase (parsing the flags or a configuration, setting up, writing)
+  // kills at once after removing the temporaries; the simulation loops make themselves safe points.
+  magsim::InstallInterruptHandlers(magsim::InterruptMode::kRemoveTemporariesAndDie);
   CLI::App app{"magsim — closed-loop magnetic attitude-control simulator for LEO spacecraft"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("magsim ") + magsim::kMagsimVersion);

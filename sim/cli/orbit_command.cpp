@@ -15,7 +15,6 @@
 #include "fieldmodels/time.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/general_format.hpp"
-#include "sim/io/interrupt.hpp"
 #include "sim/engine/orbit_source.hpp"
 #include "sim/engine/scenario_config.hpp"
 
@@ -69,18 +68,20 @@ void AddOrbitSubcommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("orbit", "Write the orbit of a scenario as CSV (inertial, Earth-fixed, geodetic)");
   cmd->add_option("config", o->config, "Scenario YAML file (its epoch, duration_s and orbit section)")->required();
   cmd->add_option("--set", o->sets, "Override a key: --set orbit.eccentricity=0.01 (repeatable)");
-  cmd->add_option("--interval-s", o->interval_s,
-                  "Row spacing [s], in (0, duration_s] (default: output.log_interval_s, or step_s when that is 0)");
+  CLI::Option* interval_flag = cmd->add_option(
+      "--interval-s", o->interval_s,
+      "Row spacing [s], in (0, duration_s] (default: output.log_interval_s, or step_s when that is 0)");
   cmd->add_option("--output", o->output, "CSV file (default stdout); appears only when complete");
   cmd->footer(
       "Columns: time_s, utc, position [km] and velocity [km/s] in the inertial frame I (for a TLE: TEME)\n"
       "and in the Earth-fixed frame E (one GMST rotation), WGS-84 latitude/longitude [deg], height [km].");
-  cmd->callback([o] {
-    // Computes before it writes: Ctrl-C ends it at once, removing the --output temporary first.
-    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
+  cmd->callback([o, interval_flag] {
+    // Computes before it writes: Ctrl-C ends it at once (main() installs that), removing the
+    // --output temporary first.
     const ScenarioConfig c = LoadScenarioConfig(o->config, o->sets);
+    // Given means given: `--interval-s 0` is outside (0, duration_s], not a request for the default.
     double interval_s = o->interval_s;
-    if (interval_s == 0.0) interval_s = c.log_interval_s > 0.0 ? c.log_interval_s : c.step_s;
+    if (interval_flag->count() == 0) interval_s = c.log_interval_s > 0.0 ? c.log_interval_s : c.step_s;
     if (!(interval_s > 0.0) || !std::isfinite(interval_s) || interval_s > c.duration_s) {
       throw InputError("--interval-s = " + FormatDouble(interval_s) + ": must be in (0, duration_s = " +
                        FormatDouble(c.duration_s) + "]");

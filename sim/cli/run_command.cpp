@@ -49,7 +49,8 @@ void AddRunSubcommand(CLI::App& app) {
       "Every key has a documented range (README, Configuration). A bad or duplicate key exits with\n"
       "status 2 and names file:line:column (or the --set flag), the key and the rule.");
   cmd->callback([o] {
-    InstallInterruptHandlers();  // Ctrl-C stops the run cleanly (sim/io/interrupt.hpp)
+    // Ctrl-C: main() makes it kill at once (removing temporaries) while the scenario is read and the
+    // outputs are written; RunAndWrite stops the simulation loop cleanly (sim/io/interrupt.hpp).
     const ScenarioConfig config = LoadScenarioConfig(o->config, o->sets);
     if (o->check) {
       WriteCheckJson(config, CheckScenario(config), std::cout);

@@ -54,9 +54,11 @@ struct RunSummary {
 /// Called for every logged sample; loop_index follows the configuration's `loops` order.
 using SampleSink = std::function<void(std::size_t loop_index, const LoopSample& sample)>;
 
-/// Called every kProgressIntervalSteps steps with the number of steps done (for a progress display).
+/// Called every kProgressIntervalSteps steps with the number of steps done (for a progress display,
+/// and as the safe point where a signal stops a run: 4096 steps are a few milliseconds of a
+/// three-loop run).
 using ProgressSink = std::function<void(long long steps_done)>;
-inline constexpr long long kProgressIntervalSteps = 1 << 16;
+inline constexpr long long kProgressIntervalSteps = 1 << 12;
 
 /// Runs the scenario. Throws InputError for unusable configurations (missing files, dates outside a
 /// model's validity, non-physical inertia). `sink` and `progress` may be empty.

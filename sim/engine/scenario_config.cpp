@@ -7,6 +7,7 @@
 
 #include "dynamics/keplerian.hpp"
 #include "dynamics/orbit.hpp"
+#include "dynamics/orbit_propagator.hpp"
 #include "dynamics/rigid_body.hpp"
 #include "dynamics/sgp4.hpp"
 #include "dynamics/tle.hpp"
@@ -179,8 +180,9 @@ void ReadKeplerianOrbit(YamlReader& r, OrbitConfig& o) {
   o.raan_rad = k.raan_rad;
 }
 
-// orbit.type: tle. The set must be near-Earth and propagate without an SGP4 error over the whole run
-// (checked every 60 s and at the end, so that a run never stops half-way).
+// orbit.type: tle. The set must be near-Earth (SGP4; SDP4 sets are refused) and fly inside the orbit
+// shell without an SGP4 error over the whole run (checked every 60 s and at the end, so that a run
+// almost never stops half-way; the propagator checks every step as well).
 void ReadTleOrbit(YamlReader& r, OrbitConfig& o, const ScenarioConfig& c) {
   const bool inline_lines = r.Has("tle"), from_file = r.Has("tle_file");
   if (inline_lines == from_file) {
@@ -195,42 +197,42 @@ void ReadTleOrbit(YamlReader& r, OrbitConfig& o, const ScenarioConfig& c) {
     } catch (const InputError& e) {
       r.Fail("tle", e.what());
     }
-    o.tle_where = r.path().empty() ? "tle" : r.path() + ".tle";
+    o.tle_where = (r.path().empty() ? "tle" : r.path() + ".tle") + " (catalog number " +
+                  std::to_string(o.tle.catalog_number) + ")";
   } else {
     key = "tle_file";
     o.tle_file = r.String("tle_file", "");
     std::filesystem::path path(o.tle_file);
     if (path.is_relative()) path = std::filesystem::path(c.source_file).parent_path() / path;
     o.tle_file = path.lexically_normal().string();
-    std::vector<TwoLineElements> catalog;
+    std::shared_ptr<const TleCatalog> catalog;
     try {
-      catalog = ReadTleFile(o.tle_file);
+      catalog = ReadTleCatalog(o.tle_file);  // parsed once per process while the file is unchanged
     } catch (const InputError& e) {
       r.Fail("tle_file", e.what());  // "<file>:<line>: <rule>" after the key
     }
     o.tle_name = r.String("tle_name", "");
-    if (!r.Has("tle_name") && catalog.size() != 1) {
-      r.Fail("tle_name", "is required: " + o.tle_file + " holds " + std::to_string(catalog.size()) + " element sets");
+    if (!r.Has("tle_name") && catalog->entries.size() != 1) {
+      r.Fail("tle_name", "is required: " + ClipForMessage(o.tle_file) + " holds " +
+                             std::to_string(catalog->entries.size()) + " element sets");
     }
     try {
-      o.tle = r.Has("tle_name") ? FindTle(catalog, o.tle_name, "tle_name") : catalog.front();
+      o.tle = r.Has("tle_name") ? FindTle(*catalog, o.tle_name, "tle_name") : catalog->entries.front();
     } catch (const InputError& e) {
       r.Fail("tle_name", e.what());
     }
     o.tle_name = o.tle.name;
-    o.tle_where = o.tle_file + " (" + (o.tle_name.empty() ? "its only entry" : "\"" + o.tle_name + "\"") + ")";
+    o.tle_where = ClipForMessage(o.tle_file) + ":" + std::to_string(o.tle.line_number) + " (" +
+                  (o.tle_name.empty() ? "its only entry" : QuoteForMessage(o.tle_name)) + ", catalog number " +
+                  std::to_string(o.tle.catalog_number) + ")";
   }
   try {
-    const Sgp4 sgp4(o.tle, o.tle_where);
-    const double offset_min = (c.epoch.seconds_since_j2000 - o.tle.epoch.seconds_since_j2000) / 60.0;
+    const std::unique_ptr<OrbitPropagator> orbit = MakeSgp4Propagator(o.tle, c.epoch, o.tle_where);
     for (double t_s = 0.0;; t_s = std::min(t_s + 60.0, c.duration_s)) {
-      const Sgp4Error e = sgp4.Propagate(offset_min + t_s / 60.0).error;
-      if (e != Sgp4Error::kNone) {
-        throw InputError(o.tle_where + ": SGP4 fails at t = " + std::to_string(t_s) + " s into the run (" +
-                         std::to_string(offset_min + t_s / 60.0) + " min after the TLE epoch): " + Sgp4ErrorText(e));
-      }
+      orbit->At(t_s);  // throws naming the satellite and the time
       if (t_s >= c.duration_s) break;
     }
+    const Sgp4 sgp4(o.tle, o.tle_where);
     o.altitude_m = sgp4.semi_major_axis_earth_radii() * kSgp4EarthRadius_km * 1000.0 - kOrbitReferenceRadius_m;
   } catch (const InputError& e) {
     r.Fail(key, e.what());

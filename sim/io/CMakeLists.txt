@@ -10,6 +10,7 @@ add_library(magsim_io
   progress.cpp
   signal_cleanup.cpp
   thread_placement.cpp
+  yaml_document.cpp
   yaml_reader.cpp
 )
 target_include_directories(magsim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)

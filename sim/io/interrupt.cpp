@@ -9,10 +9,13 @@
 namespace magsim {
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
-volatile std::sig_atomic_t g_die_at_once = 0;
-std::atomic<long long> g_first_signal_ms{0};  // lock-free, hence usable in a handler
-static_assert(std::atomic<long long>::is_always_lock_free);
+// Lock-free atomics: usable in the handler and visible to every thread.
+std::atomic<int> g_signal{0};
+std::atomic<int> g_safe_phases{0};      // SafePointPhases alive
+std::atomic<bool> g_always_safe{false};  // InstallInterruptHandlers(kStopAtSafePoints)
+std::atomic<long long> g_first_signal_ms{0};
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<long long>::is_always_lock_free &&
+              std::atomic<bool>::is_always_lock_free);
 
 // A repeat within this time is the same request delivered twice: `timeout`, for one, signals both
 // the child and its process group.
@@ -33,19 +36,17 @@ void DieBySignal(int sig) {
 
 extern "C" void OnSignal(int sig) {
   const long long now_ms = MonotonicMs();
-  if (g_signal == 0) {
-    g_first_signal_ms = now_ms;
-    g_signal = sig;
-    if (g_die_at_once) DieBySignal(sig);
-    return;
-  }
-  if (now_ms - g_first_signal_ms >= kRepeatIsNewRequest_ms) DieBySignal(sig);  // the user insists
+  int none = 0;
+  const bool first = g_signal.compare_exchange_strong(none, sig);
+  if (first) g_first_signal_ms = now_ms;
+  if (!g_always_safe && g_safe_phases.load() == 0) DieBySignal(sig);  // no safe point will see it
+  if (!first && now_ms - g_first_signal_ms >= kRepeatIsNewRequest_ms) DieBySignal(sig);  // the user insists
 }
 
 }  // namespace
 
 void InstallInterruptHandlers(InterruptMode mode) {
-  g_die_at_once = mode == InterruptMode::kRemoveTemporariesAndDie;
+  g_always_safe = mode == InterruptMode::kStopAtSafePoints;
   struct sigaction action {};
   action.sa_handler = OnSignal;
   sigemptyset(&action.sa_mask);
@@ -55,6 +56,9 @@ void InstallInterruptHandlers(InterruptMode mode) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
+
+SafePointPhase::SafePointPhase() { ++g_safe_phases; }
+SafePointPhase::~SafePointPhase() { --g_safe_phases; }
 
 bool InterruptRequested() { return g_signal != 0; }
 

@@ -11,20 +11,25 @@
 #include <sstream>
 
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
+#include "sim/io/yaml_document.hpp"
 
 namespace magsim {
 namespace {
 
 std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(empty)";
-  if (node.IsScalar()) return ClipForMessage(node.Scalar());
+  if (node.IsScalar()) {
+    const std::string tag = YamlTagText(node);
+    return (tag.empty() || tag == "quoted" ? "" : tag + " ") + ClipForMessage(node.Scalar());
+  }
   std::ostringstream out;
   out << YAML::Dump(node);
   std::string s = out.str();
   for (char& c : s) {
     if (c == '\n') c = ' ';
   }
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  return s.size() > 60 ? ClipForMessage(s.substr(0, 57)) + "..." : ClipForMessage(s);
 }
 
 std::vector<std::string> SplitDots(const std::string& key) {
@@ -39,8 +44,9 @@ std::vector<std::string> SplitDots(const std::string& key) {
   return parts;
 }
 
-// A scalar that yaml-cpp reads as a double (".inf" and ".nan" included: the callers' rules differ).
-bool DecodeDouble(const YAML::Node& n, double& v) { return n.IsScalar() && YAML::convert<double>::decode(n, v); }
+// A scalar that yaml-cpp reads as a double (".inf" and ".nan" included: the callers' rules differ),
+// plain or tagged !!int / !!float.
+bool DecodeDouble(const YAML::Node& n, double& v) { return IsNumberScalar(n) && YAML::convert<double>::decode(n, v); }
 
 const char* const kMatrixRule = "must be 3 numbers (the diagonal) or 3 rows of 3 numbers";
 
@@ -55,11 +61,12 @@ void RejectDuplicateKeysAt(const YAML::Node& node, const std::string& path, cons
   std::map<std::string, YAML::Mark> first;
   for (const auto& kv : node) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
-    const std::string key_path = path.empty() ? key : path + "." + key;
+    // The path is for messages only: each part clipped, so that deep paths of long keys stay short.
+    const std::string key_path = path.empty() ? ClipForMessage(key) : path + "." + ClipForMessage(key);
     const auto [it, inserted] = first.emplace(key, kv.first.Mark());
     if (!inserted) {
-      throw InputError(file + ":" + LineColumn(kv.first.Mark()) + ": " + key_path + ": duplicate key (first at line " +
-                       LineColumn(it->second) + "); give each key once");
+      throw InputError(file + ":" + LineColumn(kv.first.Mark()) + ": " + ClipForMessage(key_path) +
+                       ": duplicate key (first at line " + LineColumn(it->second) + "); give each key once");
     }
     RejectDuplicateKeysAt(kv.second, key_path, file);
   }
@@ -67,44 +74,27 @@ void RejectDuplicateKeysAt(const YAML::Node& node, const std::string& path, cons
 
 }  // namespace
 
-std::string ReadConfigText(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read file");
-  return text.str();
-}
+std::string ReadConfigText(const std::string& path) { return ReadInputFile(path, kMaxConfigFileBytes, "configuration"); }
 
 void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) { RejectDuplicateKeysAt(node, "", file); }
 
 YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
                                  YamlSource& source) {
-  source.file = path;
-  YAML::Node root;
-  try {
-    root = YAML::Load(ReadConfigText(path));
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": YAML syntax error: " + e.msg);
-  }
-  RejectDuplicateKeys(root, path);
+  source.file = ClipForMessage(path);
+  YAML::Node root = LoadYamlFile(path);
+  RejectDuplicateKeys(root, source.file);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw InputError(path + ": the configuration must be a YAML map of sections");
+  if (!root.IsMap()) throw InputError(source.file + ": the configuration must be a YAML map of sections");
   for (const std::string& flag : set_flags) {
     const auto eq = flag.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw InputError("--set " + ClipForMessage(flag) + ": expected KEY=VALUE with a dotted key, e.g. orbit.altitude_km=600");
     }
     const std::string key = flag.substr(0, eq);
-    YAML::Node value;
-    try {
-      value = YAML::Load(flag.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      throw InputError("--set " + ClipForMessage(flag) + ": the value is not valid YAML: " + e.msg);
-    }
+    // The value obeys the file's rules (one document, standard tags, the node budget); its errors
+    // name the flag.
+    const YAML::Node value = ParseYamlDocument(flag.substr(eq + 1), "--set " + ClipForMessage(flag));
+    RejectDuplicateKeys(value, "--set " + ClipForMessage(flag));
     const auto parts = SplitDots(key);
     YAML::Node cur = root;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -178,7 +168,7 @@ double YamlReader::Number(const std::string& key, double fallback) {
   const YAML::Node n = Child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
   double v = 0.0;
-  if (!DecodeDouble(n, v) || std::isnan(v)) Fail(key, "must be a number");
+  if (!DecodeDouble(n, v) || std::isnan(v)) Fail(key, "must be a number" + YamlTypeNote(n, IsNumberScalar));
   return v;
 }
 
@@ -197,19 +187,19 @@ bool YamlReader::Bool(const std::string& key, bool fallback) {
   const YAML::Node n = Child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
   bool v = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) Fail(key, "must be true or false");
+  if (!IsBoolScalar(n) || !YAML::convert<bool>::decode(n, v)) Fail(key, "must be true or false" + YamlTypeNote(n, IsBoolScalar));
   return v;
 }
 
 std::uint64_t YamlReader::Unsigned64(const std::string& key, std::uint64_t fallback) {
   const YAML::Node n = Child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
-  const std::string t = n.IsScalar() ? n.Scalar() : std::string();
+  const std::string t = IsNumberScalar(n) ? n.Scalar() : std::string();
   std::uint64_t v = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || ec != std::errc() ||
       end != t.data() + t.size()) {
-    Fail(key, "must be a whole number in [0, 18446744073709551615]");
+    Fail(key, "must be a whole number in [0, 18446744073709551615]" + YamlTypeNote(n, IsNumberScalar));
   }
   return v;
 }
@@ -223,7 +213,18 @@ std::vector<std::string> YamlReader::StringList(const std::string& key, const st
   if (!n.IsSequence()) Fail(key, "must be a list of strings");
   std::vector<std::string> v;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar()) Fail(key, "must be a list of strings");
+    if (!IsTextScalar(n[i])) Fail(key, "must be a list of strings" + YamlTypeNote(n[i], IsTextScalar));
+    v.push_back(n[i].Scalar());
+  }
+  return v;
+}
+std::vector<std::string> YamlReader::NumberTexts(const std::string& key, const std::string& rule) {
+  const YAML::Node n = Child(key);
+  if (!n.IsDefined() || n.IsNull()) return {};
+  if (!n.IsSequence()) Fail(key, rule);
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!IsNumberScalar(n[i])) Fail(key, rule + YamlTypeNote(n[i], IsNumberScalar));
     v.push_back(n[i].Scalar());
   }
   return v;
@@ -231,7 +232,7 @@ std::vector<std::string> YamlReader::StringList(const std::string& key, const st
 std::string YamlReader::String(const std::string& key, const std::string& fallback) {
   const YAML::Node n = Child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
-  if (!n.IsScalar()) Fail(key, "must be a string");
+  if (!IsTextScalar(n)) Fail(key, "must be a string" + YamlTypeNote(n, IsTextScalar));
   return n.Scalar();
 }
 
@@ -240,7 +241,7 @@ std::vector<std::string> YamlReader::Strings(const std::string& key, std::size_t
   if (!n.IsSequence() || n.size() != count) Fail(key, "must be a list of " + std::to_string(count) + " strings");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < count; ++i) {
-    if (!n[i].IsScalar()) Fail(key, "must be a list of " + std::to_string(count) + " strings");
+    if (!IsTextScalar(n[i])) Fail(key, "must be a list of " + std::to_string(count) + " strings" + YamlTypeNote(n[i], IsTextScalar));
     out.push_back(n[i].Scalar());
   }
   return out;
@@ -276,7 +277,7 @@ std::array<double, 3> YamlReader::Vector3(const std::string& key, const std::arr
   if (!n.IsSequence() || n.size() != 3) Fail(key, "must be a list of 3 numbers");
   std::array<double, 3> v{};
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!DecodeDouble(n[i], v[i]) || !std::isfinite(v[i])) Fail(key, "must be a list of 3 finite numbers");
+    if (!DecodeDouble(n[i], v[i]) || !std::isfinite(v[i])) Fail(key, "must be a list of 3 finite numbers" + YamlTypeNote(n[i], IsNumberScalar));
   }
   return v;
 }
@@ -286,7 +287,7 @@ std::array<double, 9> YamlReader::Matrix3(const std::string& key, const std::arr
   if (!n.IsDefined() || n.IsNull()) return fallback;
   std::array<double, 9> m{};
   auto number = [&](const YAML::Node& x, double& out) {
-    if (!DecodeDouble(x, out) || !std::isfinite(out)) Fail(key, kMatrixRule);
+    if (!DecodeDouble(x, out) || !std::isfinite(out)) Fail(key, kMatrixRule + YamlTypeNote(x, IsNumberScalar));
   };
   if (!n.IsSequence() || n.size() != 3) Fail(key, kMatrixRule);
   if (n[0].IsScalar()) {

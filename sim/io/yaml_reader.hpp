@@ -4,6 +4,10 @@
 /// path and the rule broken, e.g.
 ///   configs/x.yaml:12:5: controller.roll.P = -1: must be ≥ 0
 /// Values changed by `--set KEY=VALUE` are reported as coming from that flag instead of a line.
+/// Files and --set values are parsed by sim/io/yaml_document.hpp (one document, the node budget, no
+/// recursive alias, standard tags only). The getters add the YAML type rule: a number or a boolean
+/// is a plain scalar or carries its own standard tag (!!int / !!float, !!bool); text is plain,
+/// quoted or !!str. `!!str 100` and `"100"` are text and are refused where a number is asked for.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -22,8 +26,9 @@ struct YamlSource {
   std::map<std::string, std::string> overrides;  ///< dotted key → "KEY=VALUE" as given
 };
 
-/// The whole text of a configuration (or journal) file. Throws InputError naming `path` for a directory, a file
-/// that cannot be opened (with the system's reason) or a read error.
+/// The whole text of a configuration file: ReadInputFile (fieldmodels/input_file.hpp) with the
+/// configuration cap. Throws InputError naming `path` for a directory, a file that is not regular,
+/// one above the cap, one that cannot be opened (with the system's reason) or a read error.
 std::string ReadConfigText(const std::string& path);
 
 /// Throws InputError "file:L:C: key.path: duplicate key (first at line L0:C0)" for the first map in
@@ -65,6 +70,9 @@ class YamlReader {
   bool IsList(const std::string& key) const;
   /// A sequence of strings.
   std::vector<std::string> StringList(const std::string& key, const std::vector<std::string>& fallback);
+  /// The texts of a sequence of number-typed scalars (plain or !!int / !!float), for callers that
+  /// parse them under their own rule; an absent key gives none. Fails with `rule` otherwise.
+  std::vector<std::string> NumberTexts(const std::string& key, const std::string& rule);
   /// A 3×3 matrix given as three rows, or its diagonal as three numbers.
   std::array<double, 9> Matrix3(const std::string& key, const std::array<double, 9>& fallback);
 

@@ -64,7 +64,7 @@ CampaignSession::CampaignSession(const CampaignSpec& spec, const CampaignOptions
   }
   for (const auto& [index, row] : journal_->rows()) {
     if (index >= spec.runs || index % options.shard.count != options.shard.k) {
-      throw InputError(options.output_dir + "/journal.txt: holds run " + std::to_string(index) +
+      throw InputError(ClipForMessage(options.output_dir) + "/journal.txt: holds run " + std::to_string(index) +
                        ", which is not in this shard; resume with the original --shard");
     }
   }
@@ -97,7 +97,7 @@ void CampaignSession::ThrowIfInterrupted() const {
 void CampaignSession::Finish() {
   progress_.Finish();
   if (static_cast<long long>(journal_->rows().size()) != shard_runs_) {
-    throw InputError(options_.output_dir + ": " + std::to_string(shard_runs_ - journal_->rows().size()) +
+    throw InputError(ClipForMessage(options_.output_dir) + ": " + std::to_string(shard_runs_ - journal_->rows().size()) +
                      " runs of the shard are missing; run again with --resume");
   }
   WriteCampaignOutputs(InfoOf(spec_), header_, journal_->rows(), options_.output_dir);
@@ -114,6 +114,8 @@ void RunOnThreads(CampaignSession& session, int threads) {
     for (std::size_t i = next++; i < pending.size() && !InterruptRequested(); i = next++) {
       try {
         session.Record(pending[i], session.Execute(pending[i]));
+      } catch (const Interrupted&) {
+        return;  // the run stopped at a safe point; it is not journalled and flies again on --resume
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -122,12 +124,15 @@ void RunOnThreads(CampaignSession& session, int threads) {
     }
   };
   {
+    // A signal stops the runs under way at their next safe point (milliseconds) and starts no new
+    // one; outside this phase it kills at once (sim/io/interrupt.hpp).
+    const SafePointPhase runs;
     std::vector<std::jthread> pool;
     for (int t = 1; t < n; ++t) pool.emplace_back(work);
     work();
   }
-  if (failure) std::rethrow_exception(failure);
   session.ThrowIfInterrupted();
+  if (failure) std::rethrow_exception(failure);
 }
 
 void RunCampaign(const CampaignSpec& spec, const CampaignOptions& options) {

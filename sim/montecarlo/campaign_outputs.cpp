@@ -6,9 +6,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/general_format.hpp"
 #include "sim/io/json_writer.hpp"
+#include "sim/io/yaml_document.hpp"
 #include "sim/montecarlo/run_row.hpp"
 #include "sim/montecarlo/statistics.hpp"
 
@@ -254,20 +256,22 @@ CampaignInfo ReadCampaignInfo(const std::string& directory) {
   const std::string path = (fs::path(directory) / "summary.json").string();
   CampaignInfo info;
   try {
-    const YAML::Node root = YAML::LoadFile(path);  // JSON is YAML
+    // JSON is YAML; read under the rules of every input file (regular, capped, no alias bombs).
+    const YAML::Node root = ParseYamlDocument(ReadInputFile(path, kMaxInputFileBytes, "summary.json"), ClipForMessage(path));
     const YAML::Node c = root["campaign"];
     info.config_path = c["config"].as<std::string>();
     info.base_path = c["base"].as<std::string>();
     info.fingerprint = c["fingerprint"].as<std::string>();
     info.runs = c["runs"].as<long long>();
     if (info.runs < 1 || info.runs > kMaxCampaignRuns) {
-      throw InputError(path + ": campaign.runs = " + std::to_string(info.runs) + ": must be within [1, " +
+      throw InputError(ClipForMessage(path) + ": campaign.runs = " + std::to_string(info.runs) + ": must be within [1, " +
                        std::to_string(kMaxCampaignRuns) + "]");
     }
     info.seed = c["seed"].as<std::uint64_t>();
     for (const auto& g : c["group_columns"]) info.group_columns.push_back(g.as<std::string>());
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ": not the summary.json of a finished magsim mc campaign (" + e.msg + ")");
+    throw InputError(ClipForMessage(path) + ": not the summary.json of a finished magsim mc campaign (" +
+                     ClipForMessage(e.msg) + ")");
   }
   return info;
 }

@@ -8,10 +8,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "dynamics/sgp4.hpp"
 #include "dynamics/tle.hpp"
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 #include "sim/io/general_format.hpp"
 #include "sim/engine/scenario_config.hpp"
+#include "sim/io/yaml_document.hpp"
 #include "sim/io/yaml_reader.hpp"
 
 namespace magsim::mc {
@@ -27,13 +30,13 @@ struct Where {
   YAML::Node node;     // undefined for an absent key
   YAML::Mark mark;     // the node's position, or its parent's when it is absent
 
-  std::string Location() const {
-    if (mark.is_null() || mark.line < 0) return file;
-    return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  std::string Location() const {  // the path clipped: messages quote at most 80 bytes of it
+    if (mark.is_null() || mark.line < 0) return ClipForMessage(file);
+    return ClipForMessage(file) + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
   }
   [[noreturn]] void Fail(const std::string& rule) const {
     std::string value = node.IsScalar() ? ClipForMessage(node.Scalar()) : node.IsDefined() && !node.IsNull() ? "(…)" : "(empty)";
-    throw InputError(Location() + ": " + path + " = " + value + ": " + rule);
+    throw InputError(Location() + ": " + ClipForMessage(path) + " = " + value + ": " + rule);
   }
   // Const lookups: yaml-cpp's non-const operator[] would insert the key, or give a node that throws.
   Where Child(const std::string& key) const {
@@ -55,11 +58,13 @@ struct Where {
 
   double Number() const {
     double v = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || std::isnan(v)) Fail("must be a number");
+    if (!IsNumberScalar(node) || !YAML::convert<double>::decode(node, v) || std::isnan(v)) {
+      Fail("must be a number" + YamlTypeNote(node, IsNumberScalar));
+    }
     return v;
   }
   std::string Text() const {
-    if (!node.IsScalar() || node.Scalar().empty()) Fail("must be a non-empty text");
+    if (!IsTextScalar(node) || node.Scalar().empty()) Fail("must be a non-empty text" + YamlTypeNote(node, IsTextScalar));
     return node.Scalar();
   }
   void RequireMap(const std::set<std::string>& allowed) const {
@@ -71,13 +76,13 @@ struct Where {
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
         Where at_key = Child(k);
         at_key.mark = kv.first.Mark();  // point at the misspelt key, not its value
-        at_key.Fail("unknown key (allowed: " + list + ")");
+        at_key.Fail("unknown key (allowed: " + list + ")");  // Fail clips the key
       }
     }
   }
 };
 
-// A YAML value as override text: scalars as written, sequences in flow style ([1, 2, 3]).
+// A YAML value as runs.csv shows it: scalars as written, sequences in flow style ([1, 2, 3]).
 std::string ValueText(const Where& w) {
   if (w.node.IsScalar()) return w.node.Scalar();
   if (w.node.IsSequence()) {
@@ -86,6 +91,18 @@ std::string ValueText(const Where& w) {
     return e.c_str();
   }
   w.Fail("must be a scalar or a list of scalars");
+}
+
+// A YAML value as `--set` text, which the scenario parses again: a quoted or tagged scalar keeps its
+// quotes or tag, so that the scenario's type rule sees what the file said ("100" stays text).
+std::string OverrideText(const Where& w) {
+  if (!w.node.IsScalar() || w.node.Tag() == "?") return ValueText(w);
+  if (w.node.Tag() == "!") {  // quoted: single quotes, an embedded ' doubled
+    std::string quoted = "'";
+    for (char c : w.node.Scalar()) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+    return quoted + "'";
+  }
+  return YamlTagText(w.node) + " " + w.node.Scalar();
 }
 
 ChoiceValue ReadChoiceValue(const Where& w, const std::string& key) {
@@ -97,13 +114,13 @@ ChoiceValue ReadChoiceValue(const Where& w, const std::string& key) {
     const Where set = w.Child("set");
     if (!set.node.IsMap() || set.node.size() == 0) set.Fail("must be a non-empty map of dotted keys to values");
     for (const auto& kv : set.node) {
-      v.overrides.push_back(kv.first.Scalar() + "=" + ValueText(set.Child(kv.first.Scalar())));
+      v.overrides.push_back(kv.first.Scalar() + "=" + OverrideText(set.Child(kv.first.Scalar())));
     }
     return v;
   }
   if (key.empty()) w.Fail("a plain value needs the entry's `key` (or give {label, set: {key: value, …}})");
   v.label = ValueText(w);
-  v.overrides.push_back(key + "=" + v.label);
+  v.overrides.push_back(key + "=" + OverrideText(w));
   return v;
 }
 
@@ -171,23 +188,35 @@ Dispersion ReadDispersion(const Where& w) {
   } else if (kind == "tle_catalog") {
     // Every entry of a TLE file (dynamics/tle.hpp), as a choice (or with grid: true, a grid) of groups
     // {orbit.type: tle, orbit.tle_file: FILE, orbit.tle_name: NAME}; FILE is relative to this file.
+    // Each entry is checked here once (its name, and that SGP4 accepts it: no deep-space set), and
+    // only the first is tried against the whole scenario (Probes): the entries differ in nothing
+    // else, and trying each would read the scenario and the catalogue once per entry.
     s.RequireMap({"file", "grid"});
     d.kind = s.Has("grid") && s.Child("grid").Text() == "true" ? DispersionKind::kGrid : DispersionKind::kChoice;
+    d.from_tle_catalog = true;
     fs::path path(s.Child("file").Text());
     if (path.is_relative()) path = fs::path(w.file).parent_path() / path;
-    std::vector<TwoLineElements> catalog;
+    std::shared_ptr<const TleCatalog> catalog;
     try {
-      catalog = ReadTleFile(path.lexically_normal().string());
+      catalog = ReadTleCatalog(path.lexically_normal().string());
     } catch (const InputError& e) {
       s.Child("file").Fail(e.what());
     }
-    std::set<std::string> labels;
-    for (const TwoLineElements& t : catalog) {
+    const std::string file_override = "orbit.tle_file='" + fs::absolute(path).lexically_normal().string() + "'";
+    std::set<std::string_view> labels;
+    d.values.reserve(catalog->entries.size());
+    for (const TwoLineElements& t : catalog->entries) {
+      const std::string entry = ClipForMessage(catalog->path) + ":" + std::to_string(t.line_number) + " " +
+                                QuoteForMessage(t.name);
       if (t.name.empty() || t.name.find_first_of(",\"'\t") != std::string::npos || !labels.insert(t.name).second) {
-        s.Child("file").Fail("entry \"" + t.name + "\": tle_catalog needs unique, non-empty names without , \" or '");
+        s.Child("file").Fail("entry " + entry + ": tle_catalog needs unique, non-empty names without , \" or '");
       }
-      d.values.push_back({t.name, {"orbit.type=tle", "orbit.tle_file='" + fs::absolute(path).lexically_normal().string() + "'",
-                                   "orbit.tle_name='" + t.name + "'"}});
+      try {
+        const Sgp4 sgp4(t, entry);
+      } catch (const InputError& e) {
+        s.Child("file").Fail(e.what());
+      }
+      d.values.push_back({t.name, {"orbit.type=tle", file_override, "orbit.tle_name='" + t.name + "'"}});
     }
     if (!w.Has("name")) d.name = "tle_name";
   } else {
@@ -231,6 +260,7 @@ std::vector<std::vector<std::string>> Probes(const Dispersion& d) {
       return {{d.key + "=" + FormatUtcIso8601(d.from)}, {d.key + "=" + FormatUtcIso8601(d.to)}};
     case DispersionKind::kChoice:
     case DispersionKind::kGrid: {
+      if (d.from_tle_catalog) return {d.values.front().overrides};  // the others were checked when read
       std::vector<std::vector<std::string>> p;
       for (const auto& v : d.values) p.push_back(v.overrides);
       return p;
@@ -249,7 +279,7 @@ long long CampaignSpec::GridCells() const {
     if (d.kind != DispersionKind::kGrid) continue;
     const auto size = static_cast<long long>(d.values.size());  // ≥ 1: the loader rejects an empty grid
     if (cells > kMaxCampaignRuns / size) {  // cells · size > the limit, tested without forming the product
-      throw InputError(d.location + ": " + d.name + ": the full-factorial grid has more than " +
+      throw InputError(d.location + ": " + ClipForMessage(d.name) + ": the full-factorial grid has more than " +
                        std::to_string(kMaxCampaignRuns) + " cells (the product of the grid sizes up to this entry " +
                        "exceeds the most runs a campaign may have)");
     }
@@ -266,8 +296,6 @@ std::vector<std::string> CampaignSpec::GroupColumns() const {
   return names;
 }
 
-std::string ReadFileText(const std::string& path) { return ReadConfigText(path); }
-
 std::string HashHex(const std::string& text) {
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : text) {
@@ -281,15 +309,10 @@ std::string HashHex(const std::string& text) {
 
 CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::string>& cli_overrides,
                               std::optional<long long> runs) {
-  const std::string text = ReadFileText(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": YAML syntax error: " + e.msg);
-  }
-  RejectDuplicateKeys(root, path);
+  const std::string text = ReadConfigText(path);
+  const std::string file = ClipForMessage(path);  // messages quote at most 80 bytes of the path
+  const YAML::Node root = ParseYamlDocument(text, file);
+  RejectDuplicateKeys(root, file);
   const Where top{path, "", root, root.Mark()};
   top.RequireMap({"base", "runs", "seed", "set", "dispersions"});
   CampaignSpec spec;
@@ -317,7 +340,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   {
     const Where s = top.Child("seed");
     const std::string t = s.Text();
-    if (t.find_first_not_of("0123456789") != std::string::npos || t.size() > 18) {
+    if (!IsNumberScalar(s.node) || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 18) {
       s.Fail("must be a whole number in [0, 1e18)");
     }
     spec.seed = std::stoull(t);
@@ -339,7 +362,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
     std::set<std::string> names;
     for (std::size_t i = 0; i < list.node.size(); ++i) {
       spec.dispersions.push_back(ReadDispersion(list.Item(i)));
-      if (!names.insert(spec.dispersions.back().name).second) list.Item(i).Fail("duplicate name " + spec.dispersions.back().name);
+      if (!names.insert(spec.dispersions.back().name).second) list.Item(i).Fail("duplicate name " + QuoteForMessage(spec.dispersions.back().name));
     }
   }
 
@@ -358,7 +381,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   }
   for (const auto& o : spec.fixed_overrides) {
     if (dispersed.contains(OverrideKey(o))) {
-      throw InputError("--set " + ClipForMessage(o) + ": " + ClipForMessage(OverrideKey(o)) + " is dispersed by " + path + "; remove one of them");
+      throw InputError("--set " + ClipForMessage(o) + ": " + ClipForMessage(OverrideKey(o)) + " is dispersed by " + file + "; remove one of them");
     }
   }
 
@@ -375,7 +398,8 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   };
   const auto rejected = [&](std::size_t i, const InputError& e) {
     return InputError(spec.dispersions[i].location + ": dispersions[" + std::to_string(i) + "] (" +
-                      spec.dispersions[i].name + "): the scenario rejects a value of this dispersion: " + e.what());
+                      ClipForMessage(spec.dispersions[i].name) + "): the scenario rejects a value of this dispersion: " +
+                      e.what());
   };
   ScenarioConfig base_config;
   try {
@@ -385,10 +409,10 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
     const std::string what = e.what();
     for (std::size_t i = 0; i < probes.size(); ++i) {
       for (const auto& o : probes[i].front()) {
-        if (what.rfind("--set " + o + ":", 0) == 0) throw rejected(i, e);
+        if (what.rfind("--set " + ClipForMessage(o) + ":", 0) == 0) throw rejected(i, e);
       }
     }
-    throw InputError(top.Child("base").Location() + ": base scenario " + spec.base_path +
+    throw InputError(top.Child("base").Location() + ": base scenario " + ClipForMessage(spec.base_path) +
                      " (with the first value of every dispersion): " + what);
   }
   for (const auto& loop : base_config.loops) spec.loop_names.push_back(loop.name);
@@ -404,7 +428,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
     }
   }
 
-  std::string identity = "magsim-mc-v1\n" + text + "\n--base--\n" + ReadFileText(spec.base_path) + "\n--runs--\n" +
+  std::string identity = "magsim-mc-v1\n" + text + "\n--base--\n" + ReadConfigText(spec.base_path) + "\n--runs--\n" +
                          std::to_string(spec.runs) + "\n--set--\n";
   for (const auto& o : cli_overrides) identity += o + "\n";
   // The TLE files the runs read belong to the campaign too: an edited file must not be resumed
@@ -422,7 +446,9 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
       }
     }
   }
-  for (const std::string& file : tle_files) identity += "--tle " + file + "--\n" + ReadFileText(file) + "\n";
+  for (const std::string& tle_file : tle_files) {
+    identity += "--tle " + tle_file + "--\n" + ReadInputFile(tle_file, kMaxInputFileBytes, "TLE file") + "\n";
+  }
   spec.fingerprint = HashHex(identity);
   return spec;
 }

@@ -3,6 +3,7 @@
 /// `magsim run` config), fixed `--set` overrides, and dispersions over dotted scenario keys. Every
 /// dispersed value becomes a `--set`-style override string handed to LoadScenarioConfig, so any key
 /// works and the scenario's own validation and messages are reused.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,6 +37,9 @@ struct Dispersion {
   UtcTime from, to;                      ///< date_uniform: [from, to)
   std::vector<ChoiceValue> values;       ///< choice / grid
   std::string location;                  ///< "file:line:col" of the entry, for messages
+  /// tle_catalog: the values differ only in the entry flown, each checked once when the file is read
+  /// (name, SGP4 set-up), so only the first is tried against the whole scenario.
+  bool from_tle_catalog{false};
 };
 
 struct CampaignSpec {
@@ -63,9 +67,9 @@ struct CampaignSpec {
 CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::string>& cli_overrides = {},
                               std::optional<long long> runs = std::nullopt);
 
-/// The whole file as bytes. Throws InputError naming the path for a directory or a file that cannot
-/// be opened or read.
-std::string ReadFileText(const std::string& path);
+/// Cap of a journal or a runs.csv [bytes]: 16 GiB, about 1.7 kB for each of kMaxCampaignRuns rows
+/// (a row is about 0.5 kB). Read with ReadInputFile (fieldmodels/input_file.hpp): regular files only.
+inline constexpr std::size_t kMaxCampaignFileBytes = std::size_t{16} << 30;
 
 /// 64-bit FNV-1a, as 16 hex digits (fingerprints and journal line checks; not cryptographic).
 std::string HashHex(const std::string& text);

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/run_row.hpp"
 
@@ -23,7 +24,7 @@ void WriteAll(int fd, const std::string& data, const std::string& path) {
   while (done < data.size()) {
     const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw InputError(path + ": cannot append to the journal (" + std::strerror(errno) + ")");
+    if (n <= 0) throw InputError(ClipForMessage(path) + ": cannot append to the journal (" + std::strerror(errno) + ")");
     done += static_cast<std::size_t>(n);
   }
 }
@@ -34,13 +35,13 @@ Journal::Journal(std::string path, const std::string& fingerprint, const std::st
     : path_(std::move(path)) {
   const bool exists = fs::exists(path_);
   if (exists && !resume) {
-    throw InputError(path_ + ": the output directory already holds a campaign journal; pass --resume to continue "
+    throw InputError(ClipForMessage(path_) + ": the output directory already holds a campaign journal; pass --resume to continue "
                      "it or choose another --output");
   }
   std::uintmax_t keep_bytes = 0;
   const std::size_t header_columns = SplitCsvLine(header).size();
   if (exists) {
-    const std::string text = ReadFileText(path_);
+    const std::string text = ReadInputFile(path_, kMaxCampaignFileBytes, "journal");
     std::size_t pos = 0;
     int line_no = 0;
     while (pos < text.size()) {
@@ -49,7 +50,7 @@ Journal::Journal(std::string path, const std::string& fingerprint, const std::st
       const std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
       const std::size_t next = complete ? nl + 1 : text.size();
       ++line_no;
-      const std::string where = path_ + ":" + std::to_string(line_no);
+      const std::string where = ClipForMessage(path_) + ":" + std::to_string(line_no);
       bool valid = complete;
       if (line_no <= 2 && !complete) break;  // killed while the header was written: start over
       if (line_no == 1) {
@@ -83,12 +84,12 @@ Journal::Journal(std::string path, const std::string& fingerprint, const std::st
     std::ofstream out(path_, std::ios::binary | std::ios::trunc);
     out << start;
     out.close();
-    if (!out) throw InputError(path_ + ": cannot create the journal");
+    if (!out) throw InputError(ClipForMessage(path_) + ": cannot create the journal");
   } else {
     fs::resize_file(path_, keep_bytes);  // cut a torn tail so appends start on a line boundary
   }
   fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd_ < 0) throw InputError(path_ + ": cannot open the journal (" + std::strerror(errno) + ")");
+  if (fd_ < 0) throw InputError(ClipForMessage(path_) + ": cannot open the journal (" + std::strerror(errno) + ")");
 }
 
 Journal::~Journal() {

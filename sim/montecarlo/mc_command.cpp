@@ -42,13 +42,14 @@ void AddMonteCarloSubcommand(CLI::App& app) {
   cmd->footer(
       "Writes DIR/journal.txt while running (one line per finished run; --resume continues from it),\n"
       "then runs.csv, summary.json and histogram.csv. Results depend only on (seed, run index).\n"
-      "Ctrl-C: no new run starts, the runs under way are journalled, exit status 130; --resume continues.");
+      "Ctrl-C (or SIGTERM): the runs under way stop within a second and no new one starts; the journal\n"
+      "keeps every finished run, the exit status is 130 (143); --resume continues (and flies the stopped\n"
+      "runs again)."); 
 
   CLI::App* merge = cmd->add_subcommand("merge", "Combine the output directories of shards into one campaign");
   merge->add_option("inputs", o->merge_inputs, "Shard output directories")->required();
   merge->add_option("--output", o->merge_output, "Merged output directory")->required();
   merge->callback([o] {
-    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);  // short; writes only at the end
     mc::MergeCampaigns(o->merge_inputs, o->merge_output);
     std::fprintf(stderr, "mc merge: wrote %s/runs.csv, summary.json, histogram.csv\n", o->merge_output.c_str());
   });
@@ -66,7 +67,8 @@ void AddMonteCarloSubcommand(CLI::App& app) {
     o->campaign.progress = !o->quiet;
     // Given means given: `--runs 0` is refused by the loader, not taken for "use the file's runs".
     const std::optional<long long> runs = runs_flag->count() > 0 ? std::optional<long long>(o->runs) : std::nullopt;
-    InstallInterruptHandlers();  // Ctrl-C: no new run starts, the journal keeps the finished ones
+    // Ctrl-C kills at once while the campaign is read and set up (main() installs that), and stops
+    // the runs at their next safe point once they fly: the journal keeps the finished ones.
 #ifdef MAGSIM_WITH_MPI
     if (mc::LaunchedUnderMpi()) {
       mc::RunCampaignMpi(o->config, o->sets, runs, o->campaign);

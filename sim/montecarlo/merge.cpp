@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 #include "sim/io/output_directory.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"
@@ -41,19 +42,20 @@ void MergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
     const CampaignInfo shard = ReadCampaignInfo(dir);
     if (n == 0) info = shard;
     if (shard.fingerprint != info.fingerprint) {
-      throw InputError(dir + ": belongs to another campaign (fingerprint " + shard.fingerprint + " vs " +
-                       info.fingerprint + " of " + inputs[0] + ")");
+      throw InputError(ClipForMessage(dir) + ": belongs to another campaign (fingerprint " +
+                       ClipForMessage(shard.fingerprint) + " vs " + ClipForMessage(info.fingerprint) + " of " +
+                       ClipForMessage(inputs[0]) + ")");
     }
-    const std::string csv = (fs::path(dir) / "runs.csv").string();
-    std::ifstream in(csv, std::ios::binary);
-    if (!in) throw InputError(csv + ": cannot open");
+    const std::string path = (fs::path(dir) / "runs.csv").string();
+    const std::string csv = ClipForMessage(path);
+    std::istringstream in(ReadInputFile(path, kMaxCampaignFileBytes, "runs.csv"));
     std::string line;
     std::getline(in, line);
     if (n == 0) {
       header = line;
       CheckHeader(csv, header, info.group_columns);
     }
-    if (line != header) throw InputError(csv + ":1: header differs from " + inputs[0] + "/runs.csv");
+    if (line != header) throw InputError(csv + ":1: header differs from " + ClipForMessage(inputs[0]) + "/runs.csv");
     const std::size_t columns = SplitCsvLine(header).size();
     for (long long line_no = 2; std::getline(in, line); ++line_no) {
       const std::string where = csv + ":" + std::to_string(line_no);

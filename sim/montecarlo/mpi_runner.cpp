@@ -46,7 +46,11 @@ void Worker(const CampaignSpec& spec, const CampaignOptions& options) {
     MPI_Status status;
     MPI_Recv(&index, 1, MPI_LONG_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == kStop) return;
-    result = std::to_string(index) + "\n" + ExecuteCampaignRun(spec, options, index);
+    try {
+      result = std::to_string(index) + "\n" + ExecuteCampaignRun(spec, options, index);
+    } catch (const Interrupted&) {
+      result.clear();  // stopped mid-run: not journalled; rank 0 stops handing out runs once signalled too
+    }
   }
 }
 
@@ -67,6 +71,7 @@ void Master(CampaignSession& session, int ranks, int local_threads) {
     locals.emplace_back([&] {
       try {
         for (long long i = next(); i >= 0; i = next()) session.Record(i, session.Execute(i));
+      } catch (const Interrupted&) {  // a run stopped by the signal: ThrowIfInterrupted reports it
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -127,7 +132,7 @@ void RunCampaignMpi(const std::string& config_path, const std::vector<std::strin
   }
   if (!AllOk(!error)) {
     if (mpi.rank == 0 && error) std::rethrow_exception(error);
-    if (mpi.rank == 0) throw InputError("mc: another MPI rank could not load " + config_path);
+    if (mpi.rank == 0) throw InputError("mc: another MPI rank could not load " + ClipForMessage(config_path));
     return;
   }
   std::optional<CampaignSession> session;
@@ -143,11 +148,16 @@ void RunCampaignMpi(const std::string& config_path, const std::vector<std::strin
     return;
   }
   if (mpi.rank == 0) {
-    Master(*session, mpi.size, options.threads > 0 ? options.threads : 1);
+    {
+      const SafePointPhase runs;  // a signal stops new runs; the journal keeps the finished ones
+      Master(*session, mpi.size, options.threads > 0 ? options.threads : 1);
+    }
+    session->ThrowIfInterrupted();
     session->Finish();
     if (options.progress) std::fprintf(stderr, "mc: wrote %s/runs.csv, summary.json, histogram.csv (%d ranks)\n",
                                        options.output_dir.c_str(), mpi.size);
   } else {
+    const SafePointPhase runs;
     Worker(*spec, options);
   }
 }

@@ -6,6 +6,7 @@
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
 #include "sim/io/general_format.hpp"
+#include "sim/io/interrupt.hpp"
 #include "sim/engine/closed_loop.hpp"
 #include "sim/montecarlo/sampling.hpp"
 #include "sim/outputs/run_writer.hpp"
@@ -76,7 +77,13 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
     if (log_dir.empty()) sets.push_back("output.log_interval_s=0");  // per-run logs only when asked
     const ScenarioConfig config = LoadScenarioConfig(spec.base_path, sets);
     f[metrics_begin] = FormatDouble(config.orbit.inclination_rad * kRadToDeg);
-    const RunSummary summary = log_dir.empty() ? RunClosedLoop(config) : RunAndWrite(config, log_dir);
+    // A signal stops the run at its next progress point (sim/io/interrupt.hpp); the run is then not
+    // a row of the journal.
+    const auto stop_if_interrupted = [&](long long k) {
+      ThrowIfInterrupted("run " + std::to_string(run_index) + " stopped at step " + std::to_string(k));
+    };
+    const RunSummary summary =
+        log_dir.empty() ? RunClosedLoop(config, {}, stop_if_interrupted) : RunAndWrite(config, log_dir);
     status = "ok";
     for (std::size_t l = 0; l < spec.loop_names.size(); ++l) {
       for (const LoopMetrics& m : summary.loops) {
@@ -106,6 +113,8 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
         f[c++] = std::isfinite(v) ? FormatDouble(v) : "";
       }
     }
+  } catch (const Interrupted&) {
+    throw;
   } catch (const std::exception& e) {
     status = "error";
     message = e.what();

@@ -34,7 +34,7 @@ double DrawScalar(const Dispersion& d, std::mt19937_64& engine) {
     const double v = d.mean + d.std_dev * StandardNormal(engine);
     if (v >= d.min && v <= d.max) return v;
   }
-  throw InputError(d.location + ": " + d.name + ": no draw inside the truncation window after " +
+  throw InputError(d.location + ": " + ClipForMessage(d.name) + ": no draw inside the truncation window after " +
                    std::to_string(kMaxRedraws) + " tries");
 }
 

@@ -67,7 +67,13 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
     ThrowIfInterrupted("stopped at t = " + FormatDouble(static_cast<double>(k) * config.step_s) + " s of " +
                        FormatDouble(config.duration_s) + " s; no output written");
   };
-  RunSummary summary = RunClosedLoop(config, sink, on_progress);
+  RunSummary summary = [&] {
+    const SafePointPhase loop;  // a signal stops the loop at its next progress point
+    return RunClosedLoop(config, sink, on_progress);
+  }();
+  // A signal after the last progress point; from here on one kills at once, removing the staging
+  // directory and the temporaries.
+  ThrowIfInterrupted("stopped at the end of the run; no output written");
   progress.Finish(/*always=*/false, config.StepCount());
 
   // The summaries are written while the log writer drains its last samples; then, everything

@@ -7,7 +7,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fieldmodels/input_error.hpp"
-#include "sim/io/interrupt.hpp"
 #include "sim/studies/studies.hpp"
 
 namespace magsim {
@@ -76,8 +75,8 @@ void AddStudySubcommand(CLI::App& app) {
               "Files appear only when the whole study succeeded. docs/studies.md documents every key;\n"
               "scripts/plot_study.py DIR draws the figures and scripts/run_studies.sh regenerates all.");
   cmd->callback([o] {
-    // The study computes in memory and writes only at the end: Ctrl-C may end it at once.
-    InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
+    // The study computes in memory and writes only at the end: Ctrl-C ends it at once (main()
+    // installs that), removing the staging directory.
     const StudyRunResult r = RunStudy(o->config, o->sets, o->output, o->threads);
     std::cout << "magsim study " << r.study << ": " << r.files.size() << " files in " << r.directory << "/ ("
               << r.wall_time_s << " s)\n";

@@ -82,19 +82,15 @@ std::vector<double> ReadNumberList(YamlReader& r, const std::string& key, const 
   }
   const std::string rule = "must be a list of numbers, e.g. [0, 10, 30]";
   r.Require(r.IsList(key), key, rule);
-  std::vector<std::string> items;
-  try {
-    items = r.StringList(key, {});
-  } catch (const InputError&) {  // an element that is itself a list or a map
-    r.Fail(key, rule);
-  }
+  // Number-typed scalars only: an element that is a list, a map, quoted or tagged !!str fails.
+  const std::vector<std::string> items = r.NumberTexts(key, rule);
   r.Require(items.size() <= max_count, key, "has more than " + std::to_string(max_count) + " values");
   std::vector<double> values;
   for (const std::string& text : items) {
     double v = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     r.Require(ec == std::errc() && end == text.data() + text.size() && std::isfinite(v), key,
-              "must be a list of finite numbers (\"" + text + "\" is not one)");
+              "must be a list of finite numbers (" + QuoteForMessage(text) + " is not one)");
     r.Require(v >= lower && v <= upper, key, "every value must be within " + Interval(lower, upper));
     values.push_back(v);
   }
