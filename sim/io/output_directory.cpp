@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <stdio.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <system_error>
 
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 #include "sim/io/signal_cleanup.hpp"
 
 namespace magsim {
@@ -38,6 +40,48 @@ bool ProcessIsAlive(long pid) {
 }
 
 std::string SystemReason(int error) { return std::strerror(error); }
+
+// Carries the old directory's entry `from` into the staging directory as `to`, keeping what it is:
+// the entry itself is hard-linked (link(2) never follows a symbolic link), so a link stays the same
+// link, dangling or not, and a FIFO or a device node the same node; a directory is made anew and
+// its entries carried one by one. Where a hard link is refused (a filesystem without them, another
+// user's file under protected_hardlinks), a regular file is copied, a link or a FIFO made again as
+// it was; anything else refuses the run, naming the entry. Throws InputError.
+void CarryOver(const fs::path& from, const fs::path& to, const std::string& shown) {
+  struct stat st {};
+  if (::lstat(from.c_str(), &st) != 0) return;  // gone meanwhile: nothing to keep
+  const auto refuse = [&](const std::string& why) {
+    throw InputError(ClipForMessage(shown) + ": " + why + "; nothing was replaced (move it out of the directory to "
+                     "write the new output there)");
+  };
+  if (S_ISDIR(st.st_mode)) {
+    if (::mkdir(to.c_str(), st.st_mode & 07777) != 0) refuse("cannot make this directory again in the new output (" + SystemReason(errno) + ")");
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(from, ec)) {
+      const std::string name = entry.path().filename().string();
+      CarryOver(entry.path(), to / name, shown + "/" + name);
+    }
+    if (ec) refuse("cannot list this directory (" + ec.message() + ")");
+    return;
+  }
+  if (::linkat(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), 0) == 0) return;
+  const int link_error = errno;
+  std::error_code ec;
+  if (S_ISREG(st.st_mode)) {
+    fs::copy_file(from, to, ec);
+    if (!ec) return;
+    refuse("cannot carry this file of the previous run over into the new output (" + ec.message() + ")");
+  }
+  if (S_ISLNK(st.st_mode)) {
+    const fs::path target = fs::read_symlink(from, ec);
+    if (!ec) fs::create_symlink(target, to, ec);
+    if (!ec) return;
+    refuse("cannot make this symbolic link again in the new output (" + ec.message() + ")");
+  }
+  if (S_ISFIFO(st.st_mode) && ::mkfifo(to.c_str(), st.st_mode & 07777) == 0) return;
+  refuse(std::string("is ") + FileTypeName(st.st_mode) + ", which cannot be kept in the new output (a hard link " +
+         "to it was refused: " + SystemReason(link_error) + ")");
+}
 
 }  // namespace
 
@@ -72,7 +116,7 @@ fs::path ReplaceDirectory(const fs::path& staged, const fs::path& target, const 
     if (after_each_rename) after_each_rename();
   };
   const auto fail = [&](const std::string& what, int error) {
-    throw InputError(target.string() + ": cannot put the new output directory in place (" + what + ": " +
+    throw InputError(ClipForMessage(target.string()) + ": cannot put the new output directory in place (" + what + ": " +
                      SystemReason(error) + ")");
   };
   std::error_code ec;
@@ -108,10 +152,10 @@ StagedOutputDirectory::StagedOutputDirectory(const std::string& target, const st
   std::error_code ec;
   if (fs::is_symlink(t, ec)) t = fs::canonical(t, ec);  // replace the directory, keep the link
   if (t.empty() || t == t.root_path() || t.filename() == "." || t.filename() == "..") {
-    throw InputError(flag + " " + target + ": name a directory to create or replace (not a root, . or ..)");
+    throw InputError(flag + " " + ClipForMessage(target) + ": name a directory to create or replace (not a root, . or ..)");
   }
   if (fs::exists(t, ec) && !fs::is_directory(t, ec)) {
-    throw InputError(flag + " " + target + ": exists and is not a directory");
+    throw InputError(flag + " " + ClipForMessage(target) + ": exists and is not a directory");
   }
   target_ = t.string();
   const fs::path parent = t.has_parent_path() ? t.parent_path() : fs::path(".");
@@ -121,7 +165,7 @@ StagedOutputDirectory::StagedOutputDirectory(const std::string& target, const st
   }
   fs::create_directories(parent, ec);
   if (!fs::is_directory(parent)) {
-    throw InputError(flag + " " + target + ": cannot create the parent directory " + parent.string() + " (" +
+    throw InputError(flag + " " + ClipForMessage(target) + ": cannot create the parent directory " + ClipForMessage(parent.string()) + " (" +
                      ec.message() + ")");
   }
   const std::string leaf = t.filename().string();
@@ -136,7 +180,7 @@ StagedOutputDirectory::StagedOutputDirectory(const std::string& target, const st
     if (fs::create_directory(staging, ec)) staging_ = staging.string();
   }
   if (staging_.empty()) {
-    throw InputError(flag + " " + target + ": cannot create a staging directory beside it (" + ec.message() + ")");
+    throw InputError(flag + " " + ClipForMessage(target) + ": cannot create a staging directory beside it (" + ec.message() + ")");
   }
   cleanup_slot_ = RegisterTemporary(staging_, TemporaryKind::kFlatDirectory);
 }
@@ -151,28 +195,30 @@ StagedOutputDirectory::~StagedOutputDirectory() {
   }
 }
 
+void StagedOutputDirectory::RefuseForeignEntries(const std::vector<std::string>& names) const {
+  for (const std::string& name : names) {
+    struct stat st {};
+    const fs::path old = fs::path(target_) / name;
+    if (::lstat(old.c_str(), &st) != 0 || S_ISREG(st.st_mode)) continue;  // absent, or a file it replaces
+    throw InputError(ClipForMessage(old.string()) + ": is " + FileTypeName(st.st_mode) +
+                     ", not a file of an earlier run: this run writes a file of that name and would replace it " +
+                     "(move it away or choose another output directory)");
+  }
+}
+
 std::vector<std::string> StagedOutputDirectory::Commit() {
   std::vector<std::string> carried;
   std::error_code ec;
   if (fs::is_directory(target_, ec)) {
+    std::vector<std::string> written;
+    for (const auto& entry : fs::directory_iterator(staging_, ec)) written.push_back(entry.path().filename().string());
+    RefuseForeignEntries(written);
     for (const auto& entry : fs::directory_iterator(target_, ec)) {
       const std::string name = entry.path().filename().string();
       long pid = 0;
       const fs::path dest = fs::path(staging_) / name;
       if (ParseTemporaryName(name, &pid) || fs::exists(fs::symlink_status(dest))) continue;
-      // Hard links cost nothing and cannot fail halfway through a file; a filesystem without them
-      // gets copies.
-      std::error_code link_ec;
-      fs::copy(entry.path(), dest, fs::copy_options::recursive | fs::copy_options::create_hard_links, link_ec);
-      if (link_ec) {
-        fs::remove_all(dest, link_ec);
-        std::error_code copy_ec;
-        fs::copy(entry.path(), dest, fs::copy_options::recursive, copy_ec);
-        if (copy_ec) {
-          throw InputError(target_ + "/" + name + ": cannot carry this file of the previous run over into the new "
-                           "output (" + copy_ec.message() + "); nothing was replaced");
-        }
-      }
+      CarryOver(entry.path(), dest, target_ + "/" + name);  // hard links: nothing copied, nothing followed
       carried.push_back(name);
     }
   }

@@ -1,7 +1,7 @@
 #pragma once
 /// An output directory that replaces its predecessor as a whole. The new run's files are written
 /// into a staging directory beside the target (`<parent>/.<name>.<n>.tmp.<pid>`); Commit() carries
-/// over, by hard links, the files of the old directory that the new run did not write, and then
+/// over, by hard links, the entries of the old directory that the new run did not write, and then
 /// swaps the two directories with one renameat2(RENAME_EXCHANGE) and removes the old one. At every
 /// instant the target is wholly the old directory or wholly the new one, never a mix, whatever
 /// kills the process (kill -9 included). Where the filesystem lacks RENAME_EXCHANGE, the old
@@ -56,8 +56,14 @@ class StagedOutputDirectory {
   /// Where the files go until Commit().
   const std::string& path() const { return staging_; }
   const std::string& target() const { return target_; }
-  /// Carries over the old directory's other entries, swaps, removes the old directory. Returns the
-  /// names of the entries carried over, sorted. Throws InputError (the target is then unchanged).
+  /// Throws InputError when the old directory holds one of `names` as anything but a regular file
+  /// (a link, a FIFO, a directory, …): the new output would replace what the user put there. Commit()
+  /// checks the names written; a writer may call this before its work, to refuse early.
+  void RefuseForeignEntries(const std::vector<std::string>& names) const;
+  /// Carries over the old directory's other entries (hard links of the entries themselves: a user's
+  /// symbolic link, dangling or to a directory, a FIFO or a device node is kept as it is, never
+  /// followed or copied), swaps, removes the old directory. Returns the names of the entries carried
+  /// over, sorted. Throws InputError (the target is then unchanged).
   std::vector<std::string> Commit();
 
  private:

@@ -1,12 +1,12 @@
 #include "journal.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "fieldmodels/input_error.hpp"
 #include "fieldmodels/input_file.hpp"
@@ -33,7 +33,14 @@ void WriteAll(int fd, const std::string& data, const std::string& path) {
 
 Journal::Journal(std::string path, const std::string& fingerprint, const std::string& header, bool resume)
     : path_(std::move(path)) {
-  const bool exists = fs::exists(path_);
+  // Only a regular file is a journal: a link, a FIFO or a directory of that name is the user's and
+  // is neither read through nor replaced.
+  struct stat st {};
+  const bool exists = ::lstat(path_.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode)) {
+    throw InputError(ClipForMessage(path_) + ": is " + FileTypeName(st.st_mode) +
+                     ", not a journal magsim wrote; move it away or choose another --output");
+  }
   if (exists && !resume) {
     throw InputError(ClipForMessage(path_) + ": the output directory already holds a campaign journal; pass --resume to continue "
                      "it or choose another --output");
@@ -81,14 +88,20 @@ Journal::Journal(std::string path, const std::string& fingerprint, const std::st
   if (keep_bytes == 0) {
     rows_.clear();
     const std::string start = kMagic + fingerprint + "\n" + header + "\n";
-    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
-    out << start;
-    out.close();
-    if (!out) throw InputError(ClipForMessage(path_) + ": cannot create the journal");
+    // O_NOFOLLOW: a link put there meanwhile is not written through.
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0) throw InputError(ClipForMessage(path_) + ": cannot create the journal (" + std::strerror(errno) + ")");
+    try {
+      WriteAll(fd, start, path_);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    ::close(fd);
   } else {
     fs::resize_file(path_, keep_bytes);  // cut a torn tail so appends start on a line boundary
   }
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
   if (fd_ < 0) throw InputError(ClipForMessage(path_) + ": cannot open the journal (" + std::strerror(errno) + ")");
 }
 

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <optional>
 
 #include "fieldmodels/constants.hpp"
 #include "fieldmodels/input_error.hpp"
+#include "fieldmodels/input_file.hpp"
 #include "sim/outputs/async_loop_logs.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/general_format.hpp"
@@ -31,9 +31,10 @@ std::vector<std::string> CarriedLoopLogs(const std::string& directory, const std
   for (const std::string& name : carried) {
     const fs::path p = fs::path(directory) / name;
     if (p.extension() != ".csv") continue;
-    std::ifstream in(p);
-    std::string first_line;
-    if (std::getline(in, first_line) && first_line.rfind(header, 0) == 0) logs.push_back(p.string());
+    try {  // regular files only, and only their first bytes: a carried FIFO or a huge file is no log
+      if (ReadInputFileHead(p.string(), header.size(), "loop log") == header) logs.push_back(p.string());
+    } catch (const InputError&) {
+    }
   }
   return logs;
 }
@@ -50,6 +51,10 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   if (config.log_interval_s > 0) {
     for (const auto& loop : config.loops) log_names.push_back(loop.name + ".csv");
   }
+  // A link, FIFO or directory the user left under one of these names is refused before the run.
+  std::vector<std::string> written = log_names;
+  written.insert(written.end(), {"summary.json", "summary.csv"});
+  staged.RefuseForeignEntries(written);
   std::vector<std::string> log_paths;
   for (const std::string& name : log_names) log_paths.push_back((stage / name).string());
   std::optional<AsyncLoopLogs> logs;

@@ -112,7 +112,8 @@ TEST(OrbitCli, BadOrbitKeysAndLinesExitWith2AndWriteNothing) {
                                " --output " + ShellQuote(out.string()),
                            dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("has decayed (SGP4 error 6)"), std::string::npos) << r.err;
+  // The orbit shell's 100 km floor refuses it 43 min after the TLE epoch, before SGP4's error 6.
+  EXPECT_NE(r.err.find("below the 100 km floor of the orbit shell (the satellite decays)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
