@@ -1,4 +1,5 @@
-add_executable(magsim_bench main.cpp field_bench.cpp run_bench.cpp montecarlo_bench.cpp orbit_bench.cpp modes_bench.cpp)
+add_executable(magsim_bench main.cpp field_bench.cpp run_bench.cpp montecarlo_bench.cpp orbit_bench.cpp modes_bench.cpp
+                            tle_catalog_bench.cpp yaml_bench.cpp)
 target_link_libraries(magsim_bench PRIVATE magsim_fieldmodels magsim_cli benchmark::benchmark
                                            GeographicLib::GeographicLib)
 target_link_libraries(magsim_bench PRIVATE magsim_montecarlo)

@@ -25,12 +25,12 @@ ModeSequencer::ModeSequencer(std::vector<ModeSpec> modes, double sample_period_s
     Ticks t;
     if (m.has_rate_exit) {
       t.hold = WholeMultiple(m.for_s, period_s_);
-      if (t.hold < 0) throw InputError("modes." + m.name + ".exit.for_s: must be a whole multiple of the control period");
+      if (t.hold < 0) throw InputError("modes." + ClipForMessage(m.name) + ".exit.for_s: must be a whole multiple of the control period");
     }
     if (std::isfinite(m.max_duration_s)) {
       t.max = WholeMultiple(m.max_duration_s, period_s_);
       if (t.max <= 0) {
-        throw InputError("modes." + m.name + ".max_duration_s: must be a positive whole multiple of the control period");
+        throw InputError("modes." + ClipForMessage(m.name) + ".max_duration_s: must be a positive whole multiple of the control period");
       }
     }
     ticks_.push_back(t);

@@ -49,7 +49,7 @@ void CoefficientModel::CheckValidity(double t, ValidityPolicy policy) const {
   if (IsValidAt(t)) return;
   std::ostringstream msg;
   msg.precision(10);
-  msg << "model " << name_ << " (" << source_path_ << ") is valid from " << valid_from_year_ << " to "
+  msg << "model " << ClipForMessage(name_) << " (" << ClipForMessage(source_path_) << ") is valid from " << valid_from_year_ << " to "
       << valid_to_year_ << "; the requested time " << t << " is outside it";
   if (policy == ValidityPolicy::kReject) {
     throw InputError(msg.str());  // the caller adds how its users opt in to extrapolation

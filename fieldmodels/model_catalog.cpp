@@ -73,7 +73,7 @@ std::string ResolveModelFile(const std::string& name_or_path, const std::string&
     for (const auto& [sub, ext] : {std::pair{"igrf", ".SHC"}, {"wmm", ".COF"}, {"", ".SHC"}, {"", ".COF"}}) {
       const fs::path where = std::string(sub).empty() ? fs::path(dir) : fs::path(dir) / sub;
       if (auto found = FindIgnoringCase(where, name_or_path + ext); !found.empty()) return found;
-      tried += "\n  " + (where / (name_or_path + ext)).string();
+      tried += "\n  " + ClipForMessage((where / (name_or_path + ext)).string());
     }
   }
   throw InputError("model " + QuoteForMessage(name_or_path) + ": no coefficient file found; looked for" + tried +

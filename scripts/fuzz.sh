@@ -10,7 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-30}
 build=${MAGSIM_SANITIZE_BUILD_DIR:-$root/build-sanitize}
-targets=${MAGSIM_FUZZ_TARGETS:-fuzz_shc fuzz_cof fuzz_field_csv fuzz_scenario_yaml fuzz_campaign_spec fuzz_journal fuzz_runs_csv tle_fuzz fuzz_study_config}
+targets=${MAGSIM_FUZZ_TARGETS:-fuzz_shc fuzz_cof fuzz_field_csv fuzz_scenario_yaml fuzz_campaign_spec fuzz_journal fuzz_runs_csv tle_fuzz fuzz_study_config fuzz_yaml_document fuzz_tle_file}
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); export CCACHE_BASEDIR=$root; fi
 if [ ! -f "$build/CMakeCache.txt" ]; then

@@ -48,7 +48,7 @@ void WriteOrbitCsv(const ScenarioConfig& c, double interval_s, std::ostream& out
                              g.longitude_rad * kRadToDeg, g.height_m / 1e3};
     out << FormatDouble(t) << ',' << FormatUtcIso8601(c.epoch.PlusSeconds(t));
     for (double v : values) {
-      if (!std::isfinite(v)) throw InputError(c.source_file + ": orbit at t = " + FormatDouble(t) + " s is not finite");
+      if (!std::isfinite(v)) throw InputError(ClipForMessage(c.source_file) + ": orbit at t = " + FormatDouble(t) + " s is not finite");
       out << ',' << FormatDouble(v);
     }
     out << '\n';

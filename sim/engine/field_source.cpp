@@ -28,7 +28,7 @@ FieldSource::FieldSource(const FieldSpec& spec, const ScenarioConfig& config) : 
     const bool start_outside = !harmonic_->model().IsValidAt(DecimalYear(config.epoch));
     const std::string when = start_outside ? "epoch = " + FormatUtcIso8601(config.epoch)
                                            : "epoch + duration_s = " + FormatUtcIso8601(end) + " (the run's end)";
-    throw InputError(config.source_file + ": " + when + ": " + e.what() +
+    throw InputError(ClipForMessage(config.source_file) + ": " + when + ": " + e.what() +
                      " (set field.allow_outside_validity: true to extrapolate)");
   }
 }

@@ -62,7 +62,7 @@ FieldSpec ReadFieldSpec(YamlReader r, bool allow_simplified, const std::string& 
       const int wanted = kind == FieldKind::kDegree ? f.degree : TruncationDegree(kind, 1, kMaxDegree);
       r.Require(wanted <= model->max_degree(), kind == FieldKind::kDegree ? "degree" : "kind",
                 "needs degree " + std::to_string(wanted) + ", above the maximum degree " +
-                    std::to_string(model->max_degree()) + " of " + model->source_path());
+                    std::to_string(model->max_degree()) + " of " + ClipForMessage(model->source_path()));
     }
   }
   r.RejectUnknownKeys();

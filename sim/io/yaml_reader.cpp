@@ -117,7 +117,7 @@ YamlReader::YamlReader(YAML::Node node, std::string path, std::shared_ptr<const 
                        YAML::Mark enclosing)
     : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)), enclosing_(enclosing) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
-    throw InputError(Location("", node_) + ": " + (path_.empty() ? "document" : path_) + " = " + Describe(node_) +
+    throw InputError(Location("", node_) + ": " + (path_.empty() ? "document" : ClipForMessage(path_)) + " = " + Describe(node_) +
                      ": must be a map of keys");
   }
 }
@@ -142,7 +142,7 @@ std::string YamlReader::Location(const std::string& key, const YAML::Node& node)
 
 void YamlReader::Fail(const std::string& key, const std::string& rule) const {
   const YAML::Node child = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : Lookup(key);
-  throw InputError(Location(key, child) + ": " + KeyPath(key) + " = " + Describe(child) + ": " + rule);
+  throw InputError(Location(key, child) + ": " + ClipForMessage(KeyPath(key)) + " = " + Describe(child) + ": " + rule);
 }
 
 bool YamlReader::Has(const std::string& key) const {

@@ -101,7 +101,7 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
         }
         if (m.status != "ok" && status == "ok") {
           status = m.status;
-          message = m.name + ": " + m.message;
+          message = ClipForMessage(m.name) + ": " + m.message;
         }
       }
     }

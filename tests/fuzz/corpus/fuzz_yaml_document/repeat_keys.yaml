@@ -1,0 +1,3 @@
+#repeat 600
+key: &v [1, 2, 3]
+other: *v
