@@ -68,6 +68,7 @@ class Sgp4Propagator final : public OrbitPropagator {
  private:
   [[noreturn]] void Fail(double t_s, const std::string& why) const {
     std::ostringstream os;
+    os.precision(12);  // whole seconds of runs up to 1e8 s read as such
     os << where_ << ": at t = " << t_s << " s into the run (" << FormatUtcIso8601(run_epoch_.PlusSeconds(t_s)) << ", "
        << offset_min_ + t_s / 60.0 << " min after the TLE epoch): " << why;
     throw InputError(os.str());

@@ -10,3 +10,4 @@ magsim_add_test(dynamics_rigid_body_allocation_test rigid_body_allocation_test.c
 magsim_add_test(dynamics_sgp4_verification_test sgp4_verification_test.cpp LIBS magsim_dynamics)
 magsim_add_test(dynamics_keplerian_test keplerian_test.cpp LIBS magsim_dynamics)
 magsim_add_test(dynamics_tle_test tle_test.cpp LIBS magsim_dynamics)
+magsim_add_test(dynamics_orbit_shell_test orbit_shell_test.cpp LIBS magsim_dynamics)

@@ -36,3 +36,6 @@ add_dependencies(input_validation_test magsim)
 magsim_add_test(sensors_loop_test sensors_loop_test.cpp LIBS magsim_cli)
 magsim_add_test(sensor_sweep_study_test sensor_sweep_study_test.cpp LIBS magsim_studies)
 add_dependencies(sensor_sweep_study_test magsim)  # the bad-key cases run the built binary
+# hostile configurations, input files, output paths and signals: one suite per class (runs the binary)
+magsim_add_test(hardening_test hardening_test.cpp LIBS magsim_montecarlo)
+add_dependencies(hardening_test magsim)
