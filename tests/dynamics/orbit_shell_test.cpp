@@ -54,7 +54,8 @@ TEST(dynamics_orbit_shell, ARunawayDragSolutionIsRefusedWhereItFallsBelowTheFloo
   EXPECT_NE(message.find("runaway.tle:1 (\"SAT 000000\", catalog number 1): at t = 113400 s into the run"),
             std::string::npos) << message;
   EXPECT_NE(message.find("below the 100 km floor of the orbit shell (the satellite decays)"), std::string::npos) << message;
-  EXPECT_NE(message.find("2006-06-27T"), std::string::npos) << message;  // the UTC time of the refusal
+  // The UTC time of the refusal: the epoch 2006-06-26T18:52:04.080 (day 177.78615833) + 113 400 s.
+  EXPECT_NE(message.find("(2006-06-28T02:22:04.080Z, 1890 min after the TLE epoch)"), std::string::npos) << message;
 }
 
 TEST(dynamics_orbit_shell, ASolutionFlungBeyondTheCeilingIsRefusedAtOnce) {
@@ -115,7 +116,8 @@ TEST(dynamics_orbit_shell, DeepSpaceSetsAreRefusedNamingSdp4) {
     MakeSgp4Propagator(ParseTle(entry.substr(l1, 69), line2, "a", "b"), UtcTime{}, "deep.tle:1");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("deep.tle:1: period 720"), std::string::npos) << e.what();
+    // 2π / n with the Brouwer mean motion, a little under the 720 min of the Kozai 2 rev/day.
+    EXPECT_NE(std::string(e.what()).find("deep.tle:1: period 719.9"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("needs SDP4"), std::string::npos) << e.what();
   }
 }

@@ -674,7 +674,7 @@ TEST(UnphysicalTle, DeepSpaceSetsAreRefusedNamingSdp4) {
   }
   const std::string catalog = dir.Write("deep.tle", magsim_test::SyntheticTleEntry(1) + "DEEP\n" + line1 + "\n" + line2 + "\n");
   const std::string spec = dir.Write("mc.yaml", McText("dispersions:\n  - {tle_catalog: {file: deep.tle}}\n"));
-  ExpectExit2(Magsim("mc " + spec + " --output " + dir.File("camp"), dir), "deep.tle:5 \"DEEP\": period 720", "mc");
+  ExpectExit2(Magsim("mc " + spec + " --output " + dir.File("camp"), dir), "deep.tle:5 \"DEEP\": period 719.9", "mc");
   EXPECT_FALSE(fs::exists(dir.File("camp")));
 }
 
@@ -834,7 +834,7 @@ TEST(StrictYaml, TagsOtherThanTheStandardOnesAreRefused) {
   ExpectExit2(Magsim("mc " + mc + " --output " + dir.File("o"), dir), "min = 0: must be a number (the tag !!str", "mc");
   const std::string mc_seed = dir.Write("mc_seed.yaml", "base: " + kPaperConfig + "\nruns: 2\nseed: \"7\"\n");
   ExpectExit2(Magsim("mc " + mc_seed + " --output " + dir.File("o"), dir), "seed = 7: must be a whole number", "mc seed");
-  const std::string mc_choice = dir.Write("mc_choice.yaml", McText("dispersions:\n  - {key: duration_s, choice: [\"60\", 120]}\n"));
+  const std::string mc_choice = dir.Write("mc_choice.yaml", McText("dispersions:\n  - {key: orbit.raan_deg, choice: [\"60\", 120]}\n"));
   ExpectExit2(Magsim("mc " + mc_choice + " --output " + dir.File("o"), dir), "must be a number (a quoted value is text)",
               "a quoted choice stays text for the scenario");
   const std::string sensor = std::string(MAGSIM_SOURCE_DIR) + "/configs/studies/sensor_sweep.yaml";
