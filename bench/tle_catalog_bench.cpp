@@ -7,7 +7,7 @@
 //   BM_TleCatalogParse/N   the comparator in the same process: ReadTleFile of the same file alone, the
 //                          least any set-up must do. The ratio Setup/Parse is the cost of the rest.
 // Each iteration touches the catalogue first, so that the per-process parse cache
-// (dynamics/tle.hpp ReadTleCatalog) is missed as it is by a fresh `magsim mc`.
+// (orbits/tle.hpp ReadTleCatalog) is missed as it is by a fresh `magsim mc`.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dynamics/tle.hpp"
+#include "orbits/tle.hpp"
 #include "sim/montecarlo/campaign.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "tests/synthetic_tle.hpp"

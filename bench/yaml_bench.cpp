@@ -13,8 +13,8 @@
 
 #include <string>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/yaml_document.hpp"
 
 namespace {
@@ -30,8 +30,10 @@ std::string Document(int kind) {
     case 2: {
       std::string t = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
       for (int level = 1; level <= 10; ++level) {
-        t += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
-        for (int k = 0; k < 10; ++k) t += (k ? ", *a" : "*a") + std::to_string(level - 1);
+        // Appends only: GCC 12 warns falsely (-Wrestrict) on "a" + std::string once inlined.
+        const std::string name = std::to_string(level), previous = std::to_string(level - 1);
+        t.append("a").append(name).append(": &a").append(name).append(" [");
+        for (int k = 0; k < 10; ++k) t.append(k ? ", *a" : "*a").append(previous);
         t += "]\n";
       }
       return t;

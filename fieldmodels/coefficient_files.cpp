@@ -9,10 +9,10 @@
 #include <sstream>
 #include <vector>
 
-#include "constants.hpp"
+#include "core/constants.hpp"
 #include "field_model.hpp"
-#include "input_error.hpp"
-#include "input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 
 namespace magsim {
 namespace {

@@ -3,7 +3,7 @@
 /// too): N entries derived from CBERS 2 of the official SGP4 verification set (Vallado et al., AIAA
 /// 2006-6753, SGP4-VER.TLE; near-Earth, perigee ~770 km, epoch 2006-06-26), each with its own name
 /// ("SAT 000042"), catalogue number and node, and with the columns and the modulo-10 checksum of
-/// Spacetrack Report No. 3 (dynamics/tle.hpp), so that every entry parses and flies under SGP4.
+/// Spacetrack Report No. 3 (orbits/tle.hpp), so that every entry parses and flies under SGP4.
 #include <cstdio>
 #include <string>
 
@@ -24,7 +24,7 @@ inline std::string WithChecksum(std::string line) {
 /// Entry `i` of the catalogue: a name line and the two element lines, each ending in '\n'.
 /// `bstar` replaces the B* field (columns 54–61, e.g. "91600-0" for 0.916 /Earth radii).
 inline std::string SyntheticTleEntry(int i, const std::string& bstar = " 35940-4") {
-  char name[16], number[6], node[9];
+  char name[32], number[32], node[32];  // roomy: the formats below write 10, 5 and 8 characters
   std::snprintf(name, sizeof name, "SAT %06d", i);
   std::snprintf(number, sizeof number, "%05d", i % 99999 + 1);
   std::snprintf(node, sizeof node, "%8.4f", static_cast<double>(i % 36000) * 0.01);

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <system_error>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/output_directory.hpp"
 #include "sim/io/signal_cleanup.hpp"
 

@@ -12,8 +12,8 @@
 #include <cstring>
 #include <system_error>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/signal_cleanup.hpp"
 
 namespace magsim {

@@ -7,8 +7,8 @@
 
 #include <yaml-cpp/eventhandler.h>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 
 namespace magsim {
 namespace {

@@ -10,8 +10,8 @@
 #include <map>
 #include <sstream>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/yaml_document.hpp"
 
 namespace magsim {

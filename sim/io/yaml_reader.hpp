@@ -26,7 +26,7 @@ struct YamlSource {
   std::map<std::string, std::string> overrides;  ///< dotted key → "KEY=VALUE" as given
 };
 
-/// The whole text of a configuration file: ReadInputFile (fieldmodels/input_file.hpp) with the
+/// The whole text of a configuration file: ReadInputFile (core/input_file.hpp) with the
 /// configuration cap. Throws InputError naming `path` for a directory, a file that is not regular,
 /// one above the cap, one that cannot be opened (with the system's reason) or a read error.
 std::string ReadConfigText(const std::string& path);

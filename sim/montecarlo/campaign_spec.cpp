@@ -8,10 +8,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "dynamics/sgp4.hpp"
-#include "dynamics/tle.hpp"
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "orbits/sgp4.hpp"
+#include "orbits/tle.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/general_format.hpp"
 #include "sim/engine/scenario_config.hpp"
 #include "sim/io/yaml_document.hpp"
@@ -186,7 +186,7 @@ Dispersion ReadDispersion(const Where& w) {
     }
     if (!(d.from.seconds_since_j2000 < d.to.seconds_since_j2000)) s.Child("to").Fail("must be after from");
   } else if (kind == "tle_catalog") {
-    // Every entry of a TLE file (dynamics/tle.hpp), as a choice (or with grid: true, a grid) of groups
+    // Every entry of a TLE file (orbits/tle.hpp), as a choice (or with grid: true, a grid) of groups
     // {orbit.type: tle, orbit.tle_file: FILE, orbit.tle_name: NAME}; FILE is relative to this file.
     // Each entry is checked here once (its name, and that SGP4 accepts it: no deep-space set), and
     // only the first is tried against the whole scenario (Probes): the entries differ in nothing
@@ -196,13 +196,15 @@ Dispersion ReadDispersion(const Where& w) {
     d.from_tle_catalog = true;
     fs::path path(s.Child("file").Text());
     if (path.is_relative()) path = fs::path(w.file).parent_path() / path;
+    // The absolute path the runs' overrides name: the catalogue is parsed once for all of them.
+    const std::string absolute = fs::absolute(path).lexically_normal().string();
     std::shared_ptr<const TleCatalog> catalog;
     try {
-      catalog = ReadTleCatalog(path.lexically_normal().string());
+      catalog = ReadTleCatalog(absolute);
     } catch (const InputError& e) {
       s.Child("file").Fail(e.what());
     }
-    const std::string file_override = "orbit.tle_file='" + fs::absolute(path).lexically_normal().string() + "'";
+    const std::string file_override = "orbit.tle_file='" + absolute + "'";
     std::set<std::string_view> labels;
     d.values.reserve(catalog->entries.size());
     for (const TwoLineElements& t : catalog->entries) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "fieldmodels/time.hpp"
+#include "core/time.hpp"
 
 namespace magsim::mc {
 
@@ -68,7 +68,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
                               std::optional<long long> runs = std::nullopt);
 
 /// Cap of a journal or a runs.csv [bytes]: 16 GiB, about 1.7 kB for each of kMaxCampaignRuns rows
-/// (a row is about 0.5 kB). Read with ReadInputFile (fieldmodels/input_file.hpp): regular files only.
+/// (a row is about 0.5 kB). Read with ReadInputFile (core/input_file.hpp): regular files only.
 inline constexpr std::size_t kMaxCampaignFileBytes = std::size_t{16} << 30;
 
 /// 64-bit FNV-1a, as 16 hex digits (fingerprints and journal line checks; not cryptographic).

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/run_row.hpp"
 

@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/output_directory.hpp"
 #include "sim/montecarlo/campaign_outputs.hpp"
 #include "sim/montecarlo/run_row.hpp"

@@ -1,27 +1,29 @@
-// libFuzzer target: the TLE file reader as runs use it (dynamics/tle.hpp ReadTleCatalog, FindTle, and
-// the SGP4 propagator with its orbit shell, dynamics/orbit_propagator.hpp). Input: the file's bytes.
+// libFuzzer target: the TLE file reader as runs use it (orbits/tle.hpp ReadTleCatalog, FindTle, and
+// the SGP4 propagator with its orbit shell, orbits/orbit_propagator.hpp). Input: the file's bytes.
 // Checked: only InputError is thrown; every entry found by name has that name; a state the
 // propagator returns is finite and inside the 100–40 000 km shell (it throws otherwise).
 #include <cmath>
+#include <filesystem>
 #include <string>
 
-#include "dynamics/orbit_propagator.hpp"
-#include "dynamics/tle.hpp"
-#include "fieldmodels/constants.hpp"
+#include "orbits/orbit_propagator.hpp"
+#include "orbits/tle.hpp"
+#include "core/constants.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  // A new name per input: the reader caches a parse per (path, file stamp), and two inputs written
-  // within the same clock tick could otherwise share a stamp.
+  // A new name per input, removed after reading: the reader caches a parse per (path, file stamp),
+  // and the file clock ticks only every few milliseconds, so a reused name could share a stamp.
   static unsigned long counter = 0;
-  const std::string name = "catalog_" + std::to_string(counter++ % 64) + ".tle";
+  const std::string name = "catalog_" + std::to_string(counter++) + ".tle";
   const std::string path = magsim_fuzz::WriteScratch(name, magsim_fuzz::Text(data, size));
   std::shared_ptr<const magsim::TleCatalog> catalog;
   try {
     catalog = magsim::ReadTleCatalog(path);
   } catch (const magsim::InputError&) {
-    return 0;
   }
+  std::filesystem::remove(path);
+  if (!catalog) return 0;
   MAGSIM_FUZZ_CHECK(!catalog->entries.empty());
   for (const magsim::TwoLineElements& entry : catalog->entries) {
     try {

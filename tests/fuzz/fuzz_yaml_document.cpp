@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "fieldmodels/input_file.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/yaml_document.hpp"
 #include "sim/io/yaml_reader.hpp"
 #include "tests/fuzz/fuzz_support.hpp"

@@ -4,7 +4,7 @@
 // output path may be, the node budget and the caps), the positions in the texts the tests write
 // (an alias's line and column are counted here), file types and inode numbers from lstat(2), the
 // bytes a regular-file run of the same command writes, and for orbits python3-sgp4 (see
-// tests/dynamics/orbit_shell_test.cpp).
+// tests/orbits/orbit_shell_test.cpp).
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -26,9 +26,9 @@
 #include <thread>
 #include <vector>
 
-#include "dynamics/tle.hpp"
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "orbits/tle.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 #include "sim/io/yaml_document.hpp"
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/run_row.hpp"
@@ -587,7 +587,9 @@ TEST(OutputPaths, AnEntryTheRunWouldReplaceIsRefusedOnceNamingIt) {
   const fs::path log = fs::path(out) / "igrf.csv";
   const auto make = [&](int kind) {
     fs::remove_all(log);
-    if (kind == 0) ASSERT_EQ(::mkfifo(log.c_str(), 0600), 0);
+    if (kind == 0) {
+      ASSERT_EQ(::mkfifo(log.c_str(), 0600), 0);
+    }
     if (kind == 1) fs::create_symlink("/etc/passwd", log);
     if (kind == 2) fs::create_directory(log);
   };
@@ -604,7 +606,7 @@ TEST(OutputPaths, AnEntryTheRunWouldReplaceIsRefusedOnceNamingIt) {
 // ---------------------------------------------------------------------------------------------
 // Class 5: an SGP4 orbit that leaves the shell stops the command, naming the satellite and time.
 
-// The runaway twin of CBERS 2 (tests/dynamics/orbit_shell_test.cpp: below 100 km at 113 400 s).
+// The runaway twin of CBERS 2 (tests/orbits/orbit_shell_test.cpp: below 100 km at 113 400 s).
 std::pair<std::string, std::string> RunawayLines() {
   const std::string entry = magsim_test::SyntheticTleEntry(0, " 91600+1");
   const std::size_t l1 = entry.find('\n') + 1, l2 = entry.find('\n', l1) + 1;
@@ -620,7 +622,7 @@ TEST(UnphysicalTle, RunAndOrbitStopWithTheSatelliteAndTheTime) {
   const std::string tle_file = dir.Write("runaway.tle", "\n\nRUNAWAY 1\n" + l1 + "\n" + l2 + "\n");
   const std::string file_set = " --set epoch=2006-06-27T00:00:00Z --set duration_s=100000 --set " +
                                ShellQuote("orbit={type: tle, tle_file: '" + tle_file + "', tle_name: RUNAWAY 1}");
-  for (const std::string& command : {"orbit", "run"}) {
+  for (const std::string command : {"orbit", "run"}) {
     const std::string out = dir.File("out");
     const CommandResult a = Magsim(std::string(command) + " " + ShellQuote(kPaperConfig) + inline_set + " --output " + out, dir);
     ExpectExit2(a, "orbit.tle (catalog number 1): at t = 94920 s into the run", command);

@@ -1,4 +1,4 @@
-// Unphysical SGP4 solutions stop at the orbit shell (dynamics/orbit_propagator.hpp): a state whose
+// Unphysical SGP4 solutions stop at the orbit shell (orbits/orbit_propagator.hpp): a state whose
 // altitude |r| − 6378.137 km leaves (100, 40 000) km is never returned; the propagator throws an
 // InputError naming the satellite and the time instead. Truth: the times and altitudes below were
 // computed with python3-sgp4 (Debian's `sgp4` module, Vallado's own C++ SGP4 wrapped for Python,
@@ -9,11 +9,11 @@
 #include <cmath>
 #include <string>
 
-#include "dynamics/orbit_propagator.hpp"
-#include "dynamics/sgp4.hpp"
-#include "dynamics/tle.hpp"
-#include "fieldmodels/constants.hpp"
-#include "fieldmodels/input_error.hpp"
+#include "orbits/orbit_propagator.hpp"
+#include "orbits/sgp4.hpp"
+#include "orbits/tle.hpp"
+#include "core/constants.hpp"
+#include "core/input_error.hpp"
 #include "tests/synthetic_tle.hpp"
 
 namespace magsim {
@@ -45,7 +45,7 @@ double FirstRefusal_s(OrbitPropagator& orbit, double limit_s, std::string* messa
   return -1.0;
 }
 
-TEST(dynamics_orbit_shell, ARunawayDragSolutionIsRefusedWhereItFallsBelowTheFloor) {
+TEST(orbits_orbit_shell, ARunawayDragSolutionIsRefusedWhereItFallsBelowTheFloor) {
   const TwoLineElements tle = RunawayTle();
   auto orbit = MakeSgp4Propagator(tle, tle.epoch, "runaway.tle:1 (\"SAT 000000\", catalog number 1)");
   std::string message;
@@ -58,7 +58,7 @@ TEST(dynamics_orbit_shell, ARunawayDragSolutionIsRefusedWhereItFallsBelowTheFloo
   EXPECT_NE(message.find("(2006-06-28T02:22:04.080Z, 1890 min after the TLE epoch)"), std::string::npos) << message;
 }
 
-TEST(dynamics_orbit_shell, ASolutionFlungBeyondTheCeilingIsRefusedAtOnce) {
+TEST(orbits_orbit_shell, ASolutionFlungBeyondTheCeilingIsRefusedAtOnce) {
   const TwoLineElements tle = RunawayTle();
   // 20 days after the epoch python3-sgp4 puts it 3.41e9 km up, with SGP4 error 0.
   auto orbit = MakeSgp4Propagator(tle, tle.epoch.PlusSeconds(20.0 * 86400.0), "runaway");
@@ -75,7 +75,7 @@ TEST(dynamics_orbit_shell, ASolutionFlungBeyondTheCeilingIsRefusedAtOnce) {
   EXPECT_EQ(sgp4.Propagate(20.0 * 1440.0).error, Sgp4Error::kNone);
 }
 
-TEST(dynamics_orbit_shell, NoStateOutsideTheShellIsEverReturned) {
+TEST(orbits_orbit_shell, NoStateOutsideTheShellIsEverReturned) {
   // Three sets: the near-Earth CBERS 2 as issued (inside all the time), its B* = 0.916 twin (python3-
   // sgp4: first below 100 km at 1 119 060 s, 12.95 days) and the runaway twin above.
   for (const std::string& bstar : {std::string(" 35940-4"), std::string(" 91600-0"), std::string(" 91600+1")}) {
@@ -85,13 +85,12 @@ TEST(dynamics_orbit_shell, NoStateOutsideTheShellIsEverReturned) {
     auto orbit = MakeSgp4Propagator(tle, tle.epoch, "t");
     std::string message;
     const double refused = FirstRefusal_s(*orbit, 14.0 * 86400.0, &message);
-    if (bstar == " 35940-4") EXPECT_EQ(refused, -1.0) << message;
-    if (bstar == " 91600-0") EXPECT_EQ(refused, 1119060.0) << message;
-    if (bstar == " 91600+1") EXPECT_EQ(refused, 113400.0) << message;
+    const double expected = bstar == " 35940-4" ? -1.0 : bstar == " 91600-0" ? 1119060.0 : 113400.0;
+    EXPECT_EQ(refused, expected) << bstar << ": " << message;
   }
 }
 
-TEST(dynamics_orbit_shell, TheShellRuleNamesTheAltitude) {
+TEST(orbits_orbit_shell, TheShellRuleNamesTheAltitude) {
   // Closed forms: points on the x axis at the reference radius plus the altitude.
   const auto at = [](double altitude_km) { return Eigen::Vector3d(kOrbitReferenceRadius_m + altitude_km * 1e3, 0, 0); };
   EXPECT_EQ(OrbitShellViolation(at(500.0)), "");
@@ -105,7 +104,7 @@ TEST(dynamics_orbit_shell, TheShellRuleNamesTheAltitude) {
   EXPECT_NE(OrbitShellViolation(Eigen::Vector3d(nan, 0, 0)).find("below"), std::string::npos);  // never inside
 }
 
-TEST(dynamics_orbit_shell, DeepSpaceSetsAreRefusedNamingSdp4) {
+TEST(orbits_orbit_shell, DeepSpaceSetsAreRefusedNamingSdp4) {
   // Mean motion 2 rev/day: a 720 min period, SDP4's domain (≥ 225 min).
   std::string entry = magsim_test::SyntheticTleEntry(3);
   const std::size_t l1 = entry.find('\n') + 1, l2 = entry.find('\n', l1) + 1;

@@ -5,8 +5,8 @@
 
 #include <Eigen/Geometry>
 
-#include "fieldmodels/constants.hpp"
-#include "fieldmodels/input_error.hpp"
+#include "core/constants.hpp"
+#include "core/input_error.hpp"
 
 namespace magsim {
 namespace {

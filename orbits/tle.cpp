@@ -6,8 +6,8 @@
 #include <mutex>
 #include <sstream>
 
-#include "fieldmodels/input_error.hpp"
-#include "fieldmodels/input_file.hpp"
+#include "core/input_error.hpp"
+#include "core/input_file.hpp"
 
 namespace magsim {
 namespace {

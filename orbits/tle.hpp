@@ -18,7 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "fieldmodels/time.hpp"
+#include "core/time.hpp"
 
 namespace magsim {
 
