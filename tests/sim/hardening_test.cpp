@@ -428,6 +428,21 @@ std::string OrbitArgs(const std::string& output) {
   return "orbit " + ShellQuote(kPaperConfig) + " --set duration_s=600 --interval-s 60 --output " + ShellQuote(output);
 }
 
+// A 60 s run of the paper maneuver into the directory `out`.
+std::string ShortRunArgs(const std::string& out) {
+  return "run " + ShellQuote(kPaperConfig) + " --quiet --set duration_s=60 --output " + ShellQuote(out);
+}
+
+// A UNIX socket bound at `path` (close the descriptor returned when done).
+int BindSocket(const std::string& path) {
+  const int sock = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::strncpy(address.sun_path, path.c_str(), sizeof address.sun_path - 1);
+  EXPECT_EQ(::bind(sock, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0) << path;
+  return sock;
+}
+
 TEST(OutputPaths, DevicesFifosAndFdLinksAreWrittenDirectly) {
   const TempDir dir;
   // The bytes a regular file gets are the truth for every other kind of output.
@@ -494,11 +509,7 @@ TEST(OutputPaths, WhatCannotBeWrittenIsRefusedAndLeftAsItIs) {
   const std::string dangling = dir.File("dangling.csv");
   fs::create_symlink(dir.File("nowhere/at/all"), dangling);
   const std::string socket_path = dir.File("sock");
-  const int sock = ::socket(AF_UNIX, SOCK_STREAM, 0);
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  std::strncpy(address.sun_path, socket_path.c_str(), sizeof address.sun_path - 1);
-  ASSERT_EQ(::bind(sock, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  const int sock = BindSocket(socket_path);
   std::vector<std::pair<std::string, std::string>> cases = {
       {directory, "a_dir: is a directory: an output file may replace only a regular file"},
       {dangling, "dangling.csv: is a symbolic link to nothing"},
@@ -538,8 +549,7 @@ TEST(OutputPaths, ALinkToARegularFileReplacesThatFileAndKeepsTheLink) {
 
 TEST(OutputPaths, AnOutputDirectoryKeepsTheUsersLinksAndSpecialFiles) {
   const TempDir dir;
-  const std::string out = dir.File("out");
-  const std::string run = "run " + ShellQuote(kPaperConfig) + " --quiet --set duration_s=60 --output " + ShellQuote(out);
+  const std::string out = dir.File("out"), run = ShortRunArgs(out);
   ASSERT_EQ(Magsim(run, dir).exit_code, 0);
   // Elsewhere, a directory with content the link points to; in the output: the link, a dangling
   // link, a FIFO, a socket, and a sub-directory holding a link to /etc and a FIFO.
@@ -551,12 +561,7 @@ TEST(OutputPaths, AnOutputDirectoryKeepsTheUsersLinksAndSpecialFiles) {
   fs::create_directory(fs::path(out) / "notes");
   fs::create_symlink("/etc", fs::path(out) / "notes" / "etc");
   ASSERT_EQ(::mkfifo((fs::path(out) / "notes" / "pipe").c_str(), 0600), 0);
-  const int sock = ::socket(AF_UNIX, SOCK_STREAM, 0);
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  const std::string socket_path = (fs::path(out) / "sock").string();
-  std::strncpy(address.sun_path, socket_path.c_str(), sizeof address.sun_path - 1);
-  ASSERT_EQ(::bind(sock, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  const int sock = BindSocket((fs::path(out) / "sock").string());
   const std::vector<std::string> kept = {"to_dir", "dangling", "fifo", "sock", "notes/etc", "notes/pipe"};
   std::vector<Stat> before;
   for (const std::string& name : kept) before.push_back(Lstat(out + "/" + name));
@@ -581,8 +586,7 @@ TEST(OutputPaths, AnOutputDirectoryKeepsTheUsersLinksAndSpecialFiles) {
 
 TEST(OutputPaths, AnEntryTheRunWouldReplaceIsRefusedOnceNamingIt) {
   const TempDir dir;
-  const std::string out = dir.File("out");
-  const std::string run = "run " + ShellQuote(kPaperConfig) + " --quiet --set duration_s=60 --output " + ShellQuote(out);
+  const std::string out = dir.File("out"), run = ShortRunArgs(out);
   ASSERT_EQ(Magsim(run, dir).exit_code, 0);
   const fs::path log = fs::path(out) / "igrf.csv";
   const auto make = [&](int kind) {
