@@ -22,7 +22,7 @@ namespace magsim {
 
 /// Shared by all readers of one document: the file name and which dotted keys came from --set.
 struct YamlSource {
-  std::string file;
+  std::string file;  ///< the file as messages name it (ClipForMessage: at most 80 bytes of the path)
   std::map<std::string, std::string> overrides;  ///< dotted key → "KEY=VALUE" as given
 };
 
