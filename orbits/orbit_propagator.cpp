@@ -89,10 +89,10 @@ std::string OrbitShellViolation(const Eigen::Vector3d& r_I_m) {
     os << m / 1e3;
     return os.str();
   };
-  if (!(altitude_m > kMinOrbitAltitude_m)) {
+  if (!(altitude_m > kMinOrbitAltitude_km * 1e3)) {
     return "altitude " + km(altitude_m) + " km: below the 100 km floor of the orbit shell (the satellite decays)";
   }
-  if (!(altitude_m < kMaxOrbitAltitude_m)) {
+  if (!(altitude_m < kMaxOrbitAltitude_km * 1e3)) {
     return "altitude " + km(altitude_m) + " km: beyond the 40000 km ceiling of the orbit shell (an unphysical SGP4 "
            "solution, e.g. from a large B* drag term)";
   }

@@ -33,11 +33,12 @@ struct OrbitState {
 /// Precondition: r × v ≠ 0 (as for R_OI).
 Eigen::Vector3d w_OI_O(const Eigen::Vector3d& r_I_m, const Eigen::Vector3d& v_I_m_s, const Eigen::Vector3d& a_I_m_s2);
 
-/// The shell every orbit must stay in, the range the circular and Keplerian orbits are given in:
-/// altitude |r| − 6378.137 km strictly between 100 km (below it drag ends a real orbit within hours:
-/// the satellite decays) and 40 000 km (beyond it magsim's field and frames are not meant to be used).
-inline constexpr double kMinOrbitAltitude_m = 100e3;
-inline constexpr double kMaxOrbitAltitude_m = 40000e3;
+/// The shell every orbit must stay in (the circular altitude, the Keplerian perigee, every SGP4
+/// state) [km]: altitude |r| − 6378.137 km strictly between 100 km (below it nothing orbits: drag
+/// ends a real orbit within hours, the satellite decays) and 40 000 km (above it the field models'
+/// neglected sources dominate).
+inline constexpr double kMinOrbitAltitude_km = 100.0;
+inline constexpr double kMaxOrbitAltitude_km = 40000.0;
 
 /// "" when r is inside the shell, else the broken rule with the altitude, e.g. "altitude 87.2 km:
 /// below the 100 km floor of the orbit shell (the orbit decays)".

@@ -13,7 +13,7 @@
 #include "core/input_error.hpp"
 #include "core/input_file.hpp"
 #include "sim/io/general_format.hpp"
-#include "sim/engine/scenario_config.hpp"
+#include "sim/config/scenario_config.hpp"
 #include "sim/io/yaml_document.hpp"
 #include "sim/io/yaml_reader.hpp"
 

@@ -11,7 +11,7 @@
 #include "sim/montecarlo/sampling.hpp"
 #include "sim/outputs/run_writer.hpp"
 #include "sim/outputs/run_outputs.hpp"
-#include "sim/engine/scenario_config.hpp"
+#include "sim/config/scenario_config.hpp"
 
 namespace magsim::mc {
 namespace {
@@ -76,7 +76,7 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
     sets.insert(sets.end(), draw.overrides.begin(), draw.overrides.end());
     if (log_dir.empty()) sets.push_back("output.log_interval_s=0");  // per-run logs only when asked
     const ScenarioConfig config = LoadScenarioConfig(spec.base_path, sets);
-    f[metrics_begin] = FormatDouble(config.orbit.inclination_rad * kRadToDeg);
+    f[metrics_begin] = FormatDouble(config.orbit.circular.inclination_rad * kRadToDeg);
     // A signal stops the run at its next progress point (sim/io/interrupt.hpp); the run is then not
     // a row of the journal.
     const auto stop_if_interrupted = [&](long long k) {

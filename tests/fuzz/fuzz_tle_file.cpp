@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           const magsim::OrbitState s = orbit->At(t_s);
           const double altitude_m = s.r_I_m.norm() - magsim::kOrbitReferenceRadius_m;
           MAGSIM_FUZZ_CHECK(s.r_I_m.allFinite() && s.v_I_m_s.allFinite());
-          MAGSIM_FUZZ_CHECK(altitude_m > magsim::kMinOrbitAltitude_m && altitude_m < magsim::kMaxOrbitAltitude_m);
+          MAGSIM_FUZZ_CHECK(altitude_m > magsim::kMinOrbitAltitude_km * 1e3 && altitude_m < magsim::kMaxOrbitAltitude_km * 1e3);
         } catch (const magsim::InputError&) {
         }
       }

@@ -1,12 +1,16 @@
 // libFuzzer target: the checked YAML document reader (sim/io/yaml_document.hpp) on its alias, size,
 // depth, tag and document-count paths, then the walks every configuration reader makes.
-// Input: YAML text; a first line `#repeat N` (N ≤ 4096) repeats the rest N times, so that short
-// inputs reach the node budget and the 256 KiB file cap. The text is read from a file
-// (LoadYamlFile: the regular-file reader and its cap) and, when it is small, also as a --set value.
+// Input: YAML text; a first line `#repeat N` (N ≤ 4096) repeats the rest N times up to 64 KiB, so
+// that short inputs reach the node budget (20 000 nodes need about 40 kB), and `#repeat oversize`
+// pads the rest to one byte over the 256 KiB file cap. (Kept below 64 KiB otherwise: a parse of
+// 256 KiB takes a second under the sanitizers, and the fuzzer would spend its time there.) The
+// text is read from a file (LoadYamlFile: the regular-file reader and its cap) and, when it is
+// small, also as a --set value.
 // Checked: only InputError is thrown; an accepted document has at most kMaxYamlNodes nodes with
 // every alias expanded and at most kMaxYamlDepth levels (counted here independently, by walking the
 // loaded graph, which would never end on a cycle: the count stops past the budget), and the
 // duplicate-key walk and YAML::Dump finish on it.
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -43,11 +47,17 @@ std::string Expand(const std::string& input) {
   if (input.rfind(marker, 0) != 0) return input;
   const std::size_t nl = input.find('\n');
   if (nl == std::string::npos) return input;
+  std::string text = input;
+  if (input.compare(marker.size(), nl - marker.size(), "oversize") == 0) {
+    text.resize(std::max(text.size(), magsim::kMaxConfigFileBytes + 1), '#');
+    return text;
+  }
   const long n = std::strtol(input.c_str() + marker.size(), nullptr, 10);
   if (n < 1 || n > 4096) return input;
   const std::string body = input.substr(nl + 1);
-  std::string text = input.substr(0, nl + 1);
-  for (long i = 0; i < n && text.size() <= magsim::kMaxConfigFileBytes; ++i) text += body;
+  if (body.empty()) return input;
+  text = input.substr(0, nl + 1);
+  for (long i = 0; i < n && text.size() + body.size() <= (std::size_t{64} << 10); ++i) text += body;
   return text;
 }
 

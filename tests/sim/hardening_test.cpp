@@ -33,7 +33,7 @@
 #include "sim/montecarlo/campaign_spec.hpp"
 #include "sim/montecarlo/run_row.hpp"
 #include "sim/montecarlo/sampling.hpp"
-#include "tests/fieldmodels/test_support.hpp"
+#include "tests/support/test_support.hpp"
 #include "tests/synthetic_tle.hpp"
 
 namespace magsim {

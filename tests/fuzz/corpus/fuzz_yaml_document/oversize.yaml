@@ -1,0 +1,2 @@
+#repeat oversize
+x: 1
