@@ -13,7 +13,7 @@
 namespace magsim {
 namespace {
 
-using test::InputErrorMessage;
+using magsim_test::InputErrorMessage;
 
 TEST(core_range_check, InsideTheRangePassesAtBothClosedEnds) {
   EXPECT_NO_THROW(CheckRange(0.0, 0.0, 1.0, "x", "s"));
