@@ -4,6 +4,7 @@
 # seeded random streams and the range checks of configuration structs.
 add_library(magsim_core
   time.cpp
+  input_file.cpp
   attitude.cpp
   random_stream.cpp
   schema.cpp

@@ -42,7 +42,7 @@ FieldSource::FieldSource(const FieldSpec& spec, const FieldRunContext& config) :
     const bool start_outside = !harmonic_->model().IsValidAt(DecimalYear(config.epoch));
     const std::string when = start_outside ? "epoch = " + FormatUtcIso8601(config.epoch)
                                            : "epoch + duration_s = " + FormatUtcIso8601(end) + " (the run's end)";
-    throw InputError(config.config_file + ": " + when + ": " + e.what() +
+    throw InputError(ClipForMessage(config.config_file) + ": " + when + ": " + e.what() +
                      " (set field.allow_outside_validity: true to extrapolate)");
   }
 }

@@ -84,8 +84,9 @@ void OrbitConfig::Resolve(const schema::Checker& check, UtcTime epoch, double du
     case OrbitType::kTle:
       break;
   }
-  // tle: the set must be near-Earth and propagate without an SGP4 error over the whole run (checked
-  // every 60 s and at the end), so that a run never stops half-way.
+  // tle: the set must be near-Earth (SGP4; SDP4 sets are refused) and fly inside the orbit shell
+  // without an SGP4 error over the whole run (checked every 60 s and at the end, so that a run almost
+  // never stops half-way; the propagator checks every step as well). Errors name the satellite.
   std::string key = "tle";
   if (tle_lines_given) {
     try {
@@ -93,36 +94,35 @@ void OrbitConfig::Resolve(const schema::Checker& check, UtcTime epoch, double du
     } catch (const InputError& e) {
       check.Fail("tle", e.what());
     }
-    tle_where = "orbit.tle";
+    tle_where = "orbit.tle (catalog number " + std::to_string(tle.catalog_number) + ")";
   } else {
     key = "tle_file";
-    std::vector<TwoLineElements> catalog;
+    std::shared_ptr<const TleCatalog> catalog;
     try {
-      catalog = ReadTleFile(tle_file);
+      catalog = ReadTleCatalog(tle_file);  // parsed once per process while the file is unchanged
     } catch (const InputError& e) {
       check.Fail("tle_file", e.what());  // "<file>:<line>: <rule>" after the key
     }
-    if (!tle_name_given && catalog.size() != 1) {
-      check.Fail("tle_name", "is required: " + tle_file + " holds " + std::to_string(catalog.size()) + " element sets");
+    if (!tle_name_given && catalog->entries.size() != 1) {
+      check.Fail("tle_name", "is required: " + ClipForMessage(tle_file) + " holds " +
+                                 std::to_string(catalog->entries.size()) + " element sets");
     }
     try {
-      tle = tle_name_given ? FindTle(catalog, tle_name, "tle_name") : catalog.front();
+      tle = tle_name_given ? FindTle(*catalog, tle_name, "tle_name") : catalog->entries.front();
     } catch (const InputError& e) {
       check.Fail("tle_name", e.what());
     }
-    tle_where = tle_file + " (" + (tle.name.empty() ? "its only entry" : "\"" + tle.name + "\"") + ")";
+    tle_where = ClipForMessage(tle_file) + ":" + std::to_string(tle.line_number) + " (" +
+                (tle.name.empty() ? "its only entry" : QuoteForMessage(tle.name)) + ", catalog number " +
+                std::to_string(tle.catalog_number) + ")";
   }
   try {
-    const Sgp4 sgp4(tle, tle_where);
-    const double offset_min = (epoch.seconds_since_j2000 - tle.epoch.seconds_since_j2000) / 60.0;
+    const std::unique_ptr<OrbitPropagator> orbit = MakeSgp4Propagator(tle, epoch, tle_where);
     for (double t_s = 0.0;; t_s = std::min(t_s + 60.0, duration_s)) {
-      const Sgp4Error e = sgp4.Propagate(offset_min + t_s / 60.0).error;
-      if (e != Sgp4Error::kNone) {
-        throw InputError(tle_where + ": SGP4 fails at t = " + std::to_string(t_s) + " s into the run (" +
-                         std::to_string(offset_min + t_s / 60.0) + " min after the TLE epoch): " + Sgp4ErrorText(e));
-      }
+      orbit->At(t_s);  // throws naming the satellite and the time
       if (t_s >= duration_s) break;
     }
+    const Sgp4 sgp4(tle, tle_where);
     circular.altitude_m = sgp4.semi_major_axis_earth_radii() * kSgp4EarthRadius_km * 1000.0 - kOrbitReferenceRadius_m;
   } catch (const InputError& e) {
     check.Fail(key, e.what());

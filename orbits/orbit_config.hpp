@@ -20,6 +20,7 @@
 #include "core/units.hpp"
 #include "orbits/keplerian.hpp"
 #include "orbits/orbit.hpp"
+#include "orbits/orbit_propagator.hpp"  // kMinOrbitAltitude_km, kMaxOrbitAltitude_km: the orbit shell
 #include "orbits/tle.hpp"
 
 namespace magsim {
@@ -28,10 +29,6 @@ enum class OrbitType { kCircular, kKeplerian, kTle };
 inline constexpr std::array<EnumName<OrbitType>, 3> kOrbitTypeNames{
     {{OrbitType::kCircular, "circular"}, {OrbitType::kKeplerian, "keplerian"}, {OrbitType::kTle, "tle"}}};
 
-/// Altitudes every orbit type must keep (perigee for an ellipse) [km]: below 100 km nothing orbits;
-/// above 40 000 km the field models' neglected sources dominate.
-inline constexpr double kMinOrbitAltitude_km = 100.0;
-inline constexpr double kMaxOrbitAltitude_km = 40000.0;
 
 struct OrbitConfig {
   OrbitType type{OrbitType::kCircular};

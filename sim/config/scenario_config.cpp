@@ -100,7 +100,7 @@ void ResolveModel(const FieldSpec& spec, const std::string& data_dir, const std:
   const int wanted = kind == FieldKind::kDegree ? spec.degree : TruncationDegree(kind, 1, kMaxDegree);
   check.Require(wanted <= model->max_degree(), at + (kind == FieldKind::kDegree ? ".degree" : ".kind"),
                 "needs degree " + std::to_string(wanted) + ", above the maximum degree " +
-                    std::to_string(model->max_degree()) + " of " + model->source_path());
+                    std::to_string(model->max_degree()) + " of " + ClipForMessage(model->source_path()));
 }
 
 }  // namespace

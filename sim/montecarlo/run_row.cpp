@@ -7,6 +7,7 @@
 #include "core/input_error.hpp"
 #include "sim/io/csv.hpp"
 #include "sim/io/general_format.hpp"
+#include "sim/io/interrupt.hpp"
 #include "sim/engine/closed_loop.hpp"
 #include "sim/montecarlo/sampling.hpp"
 #include "sim/outputs/run_writer.hpp"
@@ -65,7 +66,13 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
     if (log_dir.empty()) sets.push_back("output.log_interval_s=0");  // per-run logs only when asked
     const ScenarioConfig config = LoadScenarioConfig(spec.base_path, sets);
     f[metrics_begin] = FormatDouble(config.orbit.circular.inclination_rad * kRadToDeg);
-    const RunSummary summary = log_dir.empty() ? RunClosedLoop(config) : RunAndWrite(config, log_dir);
+    // A signal stops the run at its next progress point (sim/io/interrupt.hpp); the run is then not
+    // a row of the journal.
+    const auto stop_if_interrupted = [&](long long k) {
+      ThrowIfInterrupted("run " + std::to_string(run_index) + " stopped at step " + std::to_string(k));
+    };
+    const RunSummary summary =
+        log_dir.empty() ? RunClosedLoop(config, {}, stop_if_interrupted) : RunAndWrite(config, log_dir);
     status = "ok";
     for (std::size_t l = 0; l < spec.loop_names.size(); ++l) {
       for (const LoopMetrics& m : summary.loops) {
@@ -83,7 +90,7 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
         }
         if (m.status != "ok" && status == "ok") {
           status = m.status;
-          message = m.name + ": " + m.message;
+          message = ClipForMessage(m.name) + ": " + m.message;
         }
       }
     }
@@ -95,6 +102,8 @@ std::string ExecuteRun(const CampaignSpec& spec, long long run_index, const std:
         f[c++] = std::isfinite(v) ? FormatDouble(v) : "";
       }
     }
+  } catch (const Interrupted&) {
+    throw;
   } catch (const std::exception& e) {
     status = "error";
     message = e.what();

@@ -8,3 +8,6 @@ add_dependencies(orbit_cli_test magsim)
 # hostile inputs give located messages and exit status 2
 magsim_add_test(input_validation_test input_validation_test.cpp LIBS magsim_montecarlo)
 add_dependencies(input_validation_test magsim)
+# hostile configurations, input files, output paths and signals: one suite per class
+magsim_add_test(hardening_test hardening_test.cpp LIBS magsim_montecarlo)
+add_dependencies(hardening_test magsim)
