@@ -39,8 +39,9 @@ class IdealActuators final : public ActuatorStage {
 
 class RodWheelActuators final : public ActuatorStage {
  public:
-  /// Throws InputError for bad limits (CheckActuatorLimits). steps_per_period = R ≥ 1.
-  RodWheelActuators(const ActuatorLimits& limits, long long steps_per_period);
+  /// Throws InputError for bad limits (CheckActuatorLimits). steps_per_period = R ≥ 1; step_s is the
+  /// integration step the outputs are held over (the wheel's momentum limit looks one step ahead).
+  RodWheelActuators(const ActuatorLimits& limits, long long steps_per_period, double step_s);
   ActuatorOutput Apply(const ActuatorCommand& command, double wheel_momentum_Nms, const Eigen::Vector3d& B_true_B_T,
                        long long step_in_period) const override;
   /// Fraction of step `step_in_period` during which the rods are on [-].
@@ -52,6 +53,7 @@ class RodWheelActuators final : public ActuatorStage {
  private:
   ActuatorLimits limits_;
   double on_steps_;  ///< duty · R [steps]
+  double step_s_;    ///< integration step [s]
 };
 
 }  // namespace magsim

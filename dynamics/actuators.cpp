@@ -28,7 +28,8 @@ void CheckActuatorLimits(const ActuatorLimits& l) {
 }
 
 ActuatorOutput ApplyActuators(const Eigen::Vector3d& m_cmd_B_Am2, double tau_wheel_cmd_Nm, double wheel_momentum_Nms,
-                              const Eigen::Vector3d& B_true_B_T, const ActuatorLimits& limits, double rod_on_fraction) {
+                              const Eigen::Vector3d& B_true_B_T, const ActuatorLimits& limits, double rod_on_fraction,
+                              double step_s) {
   ActuatorOutput out;
 
   // Rods: one common scale keeps the direction. Dividing each |m_i| by its own limit gives the same
@@ -51,6 +52,8 @@ ActuatorOutput ApplyActuators(const Eigen::Vector3d& m_cmd_B_Am2, double tau_whe
   for (int i = 0; i < 3; ++i) {
     const auto a = static_cast<std::size_t>(i);
     double m = limits.rod_axes[a] ? m_cmd_B_Am2[i] * rod_scale : 0.0;
+    // m·(1/ratio) can land one ulp above the limit (30.000000000000004 for 30 A·m²): the limit is hard.
+    if (out.rod_saturated) m = std::clamp(m, -limit[a], limit[a]);
     if (limits.rod_resolution_Am2 > 0.0 && limits.rod_axes[a]) {
       const double q = limits.rod_resolution_Am2;
       m = std::round(m / q) * q;
@@ -69,6 +72,19 @@ ActuatorOutput ApplyActuators(const Eigen::Vector3d& m_cmd_B_Am2, double tau_whe
   if (pushes_up || pushes_down) {
     tau_w = 0.0;
     wheel_saturated = true;
+  } else if (step_s > 0.0) {
+    // The torque is held over the step and ḣ_w = −τ_w exactly, so h_w ends the step at h_w − τ_w·dt:
+    // cut τ_w so that it ends at the limit, not beyond it (a hard limit, up to the rounding of the
+    // integrator's sum; the next step then starts at the limit and gets no torque that pushes on).
+    const double room_up_Nms = limits.max_wheel_momentum_Nms - wheel_momentum_Nms;
+    const double room_down_Nms = limits.max_wheel_momentum_Nms + wheel_momentum_Nms;
+    if (tau_w < 0.0 && -tau_w * step_s > room_up_Nms) {
+      tau_w = -room_up_Nms / step_s;
+      wheel_saturated = true;
+    } else if (tau_w > 0.0 && tau_w * step_s > room_down_Nms) {
+      tau_w = room_down_Nms / step_s;
+      wheel_saturated = true;
+    }
   }
   out.tau_wheel_Nm = tau_w;
   out.wheel_saturated = wheel_saturated;

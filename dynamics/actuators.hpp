@@ -67,10 +67,13 @@ struct ActuatorOutput {
 };
 
 /// Never throws; inputs are assumed finite. rod_on_fraction in [0, 1] scales the delivered dipole.
+/// step_s > 0 is the step the outputs are held over: the wheel torque is then cut so that the
+/// momentum ends the step within ±max_momentum (hard limit). With step_s = 0 (single-instant checks)
+/// only a wheel already at its limit gets no torque that pushes further.
 /// Feed the plant with T_mag_B_Nm (+ disturbances) and tau_wheel_Nm, not with tau_B_Nm, which already
 /// contains τ_w ŷ and would count the wheel twice.
 ActuatorOutput ApplyActuators(const Eigen::Vector3d& m_cmd_B_Am2, double tau_wheel_cmd_Nm, double wheel_momentum_Nms,
                               const Eigen::Vector3d& B_true_B_T, const ActuatorLimits& limits,
-                              double rod_on_fraction = 1.0);
+                              double rod_on_fraction = 1.0, double step_s = 0.0);
 
 }  // namespace magsim

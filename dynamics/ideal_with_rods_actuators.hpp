@@ -12,8 +12,10 @@ namespace magsim {
 
 class IdealWithRodsActuators final : public ActuatorStage {
  public:
-  /// Throws InputError for bad limits (CheckActuatorLimits). steps_per_period = R ≥ 1.
-  IdealWithRodsActuators(const ActuatorLimits& limits, long long steps_per_period) : rods_(limits, steps_per_period) {}
+  /// Throws InputError for bad limits (CheckActuatorLimits). steps_per_period = R ≥ 1; step_s the
+  /// integration step.
+  IdealWithRodsActuators(const ActuatorLimits& limits, long long steps_per_period, double step_s)
+      : rods_(limits, steps_per_period, step_s) {}
   ActuatorOutput Apply(const ActuatorCommand& command, double wheel_momentum_Nms, const Eigen::Vector3d& B_true_B_T,
                        long long step_in_period) const override {
     if (command.m_cmd_B_Am2.isZero(0.0)) return ideal_.Apply(command, wheel_momentum_Nms, B_true_B_T, step_in_period);

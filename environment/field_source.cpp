@@ -23,7 +23,8 @@ FieldKind HarmonicKind(FieldModelKind kind) {
   MAGSIM_CHECK(false, "the simplified dipole has no spherical-harmonic truncation");
 }
 
-FieldSource::FieldSource(const FieldSpec& spec, const FieldRunContext& config) : spec_(spec) {
+FieldSource::FieldSource(const FieldSpec& spec, const FieldRunContext& config, std::string_view model_key)
+    : spec_(spec) {
   if (spec.kind == FieldModelKind::kSimplifiedDipole) {
     orbit_radius_m_ = config.circle_radius_m;
     inclination_rad_ = config.circle_inclination_rad;
@@ -42,8 +43,10 @@ FieldSource::FieldSource(const FieldSpec& spec, const FieldRunContext& config) :
     const bool start_outside = !harmonic_->model().IsValidAt(DecimalYear(config.epoch));
     const std::string when = start_outside ? "epoch = " + FormatUtcIso8601(config.epoch)
                                            : "epoch + duration_s = " + FormatUtcIso8601(end) + " (the run's end)";
-    throw InputError(ClipForMessage(config.config_file) + ": " + when + ": " + e.what() +
-                     " (set field.allow_outside_validity: true to extrapolate)");
+    throw InputError(ClipForMessage(config.config_file) + ": " + when + ": " + e.what() + " (" +
+                     std::string(model_key) + " = " + ClipForMessage(spec.model) +
+                     ": name a model valid then, e.g. " + std::string(kDefaultFieldModel) +
+                     " for 2025–2030, or set field.allow_outside_validity: true to extrapolate)");
   }
 }
 

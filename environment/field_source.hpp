@@ -38,7 +38,9 @@ class FieldSource {
  public:
   /// Resolves the file through the data search path and checks that the run, epoch to
   /// epoch + duration_s, lies in the model's validity window (InputError naming the key).
-  FieldSource(const FieldSpec& spec, const FieldRunContext& run);
+  /// `model_key` is the key that named the model (`field.truth.model`, `loops[1].model.model`): a run
+  /// outside the validity window is refused naming it.
+  FieldSource(const FieldSpec& spec, const FieldRunContext& run, std::string_view model_key = "field.truth.model");
 
   Eigen::Vector3d Field_I_T(const OrbitSample& s) const;
   const FieldSpec& spec() const { return spec_; }

@@ -4,12 +4,17 @@
 /// section: the truth model, the data directory and the validity policy.
 #include <array>
 #include <string>
+#include <string_view>
 
 #include "core/enum_names.hpp"
 #include "core/schema.hpp"
 #include "fieldmodels/field_model.hpp"
 
 namespace magsim {
+
+/// The model a scenario flies when it names none: the newest IGRF the repository ships (valid
+/// 2025.0–2030.0), so a run dated today works without a field section.
+inline constexpr std::string_view kDefaultFieldModel = "IGRF14";
 
 /// The truncations of fieldmodels/field_model.hpp plus the simplified dipole (an on-board model only).
 enum class FieldModelKind {
@@ -30,7 +35,7 @@ inline constexpr std::array<EnumName<FieldModelKind>, 8> kFieldModelKindNames{{
 FieldKind HarmonicKind(FieldModelKind kind);
 
 struct FieldSpec {
-  std::string model{"IGRF12"};         ///< model name (data search path) or coefficient file path
+  std::string model{std::string(kDefaultFieldModel)};  ///< model name (data search path) or coefficient file path
   FieldModelKind kind{FieldModelKind::kReference};
   int degree{0};                       ///< kind = degree: 1 … the file's maximum
   bool operator==(const FieldSpec&) const = default;
@@ -38,7 +43,7 @@ struct FieldSpec {
   template <class V>
   void Describe(V& v) {
     using namespace schema;
-    v(String("model", model).Doc("model name (IGRF12, IGRF13, IGRF14, WMM2010 … WMM2025) or a .SHC/.COF path"));
+    v(String("model", model).Doc("model name (IGRF12, IGRF13, IGRF14, WMM2010 … WMM2025) or a .SHC/.COF path; default IGRF14"));
     v(Enum("kind", kind, kFieldModelKindNames)
           .Doc("truncation: reference = the file's full degree; degree with `degree: N`; simplified_dipole (paper Eq. 15) only on board"));
     v.When(kind == FieldModelKind::kDegree, "kind: degree", [&] {

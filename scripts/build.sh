@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Configures (Release by default) and builds magsim into build/ (override with MAGSIM_BUILD_DIR).
 # The MPI Monte Carlo driver is on (OpenMPI from scripts/packages.txt); extra arguments go to CMake
-# and come last, e.g. scripts/build.sh -DMAGSIM_NATIVE=ON or -DMAGSIM_WITH_MPI=OFF
+# and come last, e.g. scripts/build.sh -DMAGSIM_NATIVE=ON or -DMAGSIM_WITH_MPI=OFF.
+# MAGSIM_BUILD_TARGETS="magsim" builds only those targets (the main job needs only the binary;
+# the test command builds everything).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MAGSIM_BUILD_DIR:-$root/build}
@@ -13,4 +15,6 @@ if command -v ccache > /dev/null; then
   export CCACHE_BASEDIR=$root
 fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" -DMAGSIM_WITH_MPI=ON "${launcher[@]}" "$@"
-cmake --build "$build" -j"$(nproc)"
+targets=()
+for t in ${MAGSIM_BUILD_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$build" -j"$(nproc)" "${targets[@]}"

@@ -4,6 +4,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_deps.sh"
-"$root/scripts/build.sh"
+MAGSIM_BUILD_TARGETS=magsim "$root/scripts/build.sh"   # only the binary: tests and benchmarks are not needed
 cd "$root"
 exec "${MAGSIM_BUILD_DIR:-$root/build}/sim/magsim" run configs/paper_maneuver.yaml "$@"

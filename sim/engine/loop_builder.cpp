@@ -109,7 +109,7 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
     // A dipole commanded directly (B-dot) acts only through the field: the ideal loop flies it
     // through its rods (dynamics/ideal_with_rods_actuators.hpp).
     if (c.flight.HasBdot()) {
-      L.actuators = std::make_unique<IdealWithRodsActuators>(c.actuators, control_ratio);
+      L.actuators = std::make_unique<IdealWithRodsActuators>(c.actuators, control_ratio, c.step_s);
       L.rods_off_when_sampling = c.actuators.rod_duty_cycle < 1.0;
     } else {
       L.actuators = std::make_unique<IdealActuators>();
@@ -118,7 +118,7 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
     L.metrics.metrics.field_source = "";
     return L;
   }
-  auto rods = std::make_unique<RodWheelActuators>(c.actuators, control_ratio);
+  auto rods = std::make_unique<RodWheelActuators>(c.actuators, control_ratio, c.step_s);
   L.rods_off_when_sampling = rods->OffWhenSampling();
   L.actuators = std::move(rods);
   L.allocator = c.allocation.method->make(c.allocation, c.actuators.rod_axes);
@@ -129,7 +129,7 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
     return L;
   }
   L.field = OnboardField::kModel;
-  L.B_model_I = b.environment.ModelField_I(lc.model);
+  L.B_model_I = b.environment.ModelField_I(lc.model, "loops[" + std::to_string(index) + "].model.model");
   const FieldSource& source = b.environment.SourceOf(L.B_model_I);
   L.metrics.metrics.model_label = source.Label();
   L.metrics.metrics.model_file = source.file();

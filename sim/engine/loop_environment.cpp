@@ -20,13 +20,13 @@ LoopEnvironment::LoopEnvironment(const ScenarioConfig& c)
   model_field_I_.reserve(c.loops.size());
 }
 
-const Eigen::Vector3d* LoopEnvironment::ModelField_I(const FieldSpec& spec) {
+const Eigen::Vector3d* LoopEnvironment::ModelField_I(const FieldSpec& spec, std::string_view model_key) {
   if (spec == config_.field.truth) return &B_true_I_;
   std::size_t j = 0;
   while (j < models_.size() && !(models_[j]->spec() == spec)) ++j;
   if (j == models_.size()) {
     MAGSIM_CHECK(models_.size() < models_.capacity(), "more on-board models than loops");
-    models_.push_back(std::make_unique<FieldSource>(spec, FieldRunContextOf(config_)));
+    models_.push_back(std::make_unique<FieldSource>(spec, FieldRunContextOf(config_), model_key));
     model_field_I_.emplace_back(Eigen::Vector3d::Zero());
   }
   return &model_field_I_[j];

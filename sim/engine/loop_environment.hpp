@@ -31,7 +31,8 @@ class LoopEnvironment {
 
   /// The per-step field in I of on-board model `spec`, built once per distinct spec (InputError as
   /// the constructor). The pointer stays valid for the environment's life.
-  const Eigen::Vector3d* ModelField_I(const FieldSpec& spec);
+  /// `model_key` names the key of the first loop that flies the model (for the validity message).
+  const Eigen::Vector3d* ModelField_I(const FieldSpec& spec, std::string_view model_key);
   /// The FieldSource behind a pointer returned by ModelField_I.
   const FieldSource& SourceOf(const Eigen::Vector3d* field) const;
 

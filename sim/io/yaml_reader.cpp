@@ -40,6 +40,33 @@ std::vector<std::string> SplitDots(const std::string& key) {
   return parts;
 }
 
+// One component of an override key: a map key and the list indices that follow it
+// (`loops[1]` → {"loops", {1}}; `x[0][2]` → {"x", {0, 2}}). Throws naming the flag.
+struct KeyPart {
+  std::string name;
+  std::vector<std::size_t> indices;
+};
+KeyPart ParseKeyPart(const std::string& part, const std::string& flag) {
+  const auto bracket = part.find('[');
+  KeyPart k{part.substr(0, bracket), {}};
+  if (k.name.empty()) throw InputError("--set " + ClipForMessage(flag) + ": empty key component");
+  std::size_t i = bracket;
+  while (i != std::string::npos && i < part.size()) {
+    const auto close = part.find(']', i);
+    const std::string digits = close == std::string::npos ? "" : part.substr(i + 1, close - i - 1);
+    const bool ok = part[i] == '[' && !digits.empty() && digits.size() <= 9 &&
+                    digits.find_first_not_of("0123456789") == std::string::npos;
+    if (!ok) {
+      throw InputError("--set " + ClipForMessage(flag) + ": " + ClipForMessage(part) +
+                       ": a list index is written [N] with N a whole number, e.g. loops[1].model.degree=3");
+    }
+    k.indices.push_back(static_cast<std::size_t>(std::stoul(digits)));
+    i = close + 1;
+  }
+  return k;
+}
+
+
 // A scalar that yaml-cpp reads as a double (".inf" and ".nan" included: the callers' rules differ),
 // plain or tagged !!int / !!float.
 bool DecodeDouble(const YAML::Node& n, double& v) { return IsNumberScalar(n) && YAML::convert<double>::decode(n, v); }
@@ -92,18 +119,41 @@ YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std:
     const YAML::Node value = ParseYamlDocument(flag.substr(eq + 1), "--set " + ClipForMessage(flag));
     RejectDuplicateKeys(value, "--set " + ClipForMessage(flag));
     const auto parts = SplitDots(key);
+    const std::string where = "--set " + ClipForMessage(flag);
     YAML::Node cur = root;
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-      if (parts[i].empty()) throw InputError("--set " + ClipForMessage(flag) + ": empty key component");
-      YAML::Node next = cur[parts[i]];
-      if (!next.IsDefined() || next.IsNull()) {
-        cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      } else if (!next.IsMap()) {
-        throw InputError("--set " + ClipForMessage(flag) + ": " + ClipForMessage(parts[i]) + " is not a section");
+    std::string path;  // the key so far, for messages
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const KeyPart part = ParseKeyPart(parts[i], flag);
+      const bool last = i + 1 == parts.size();
+      path += (path.empty() ? "" : ".") + ClipForMessage(part.name);
+      if (last && part.indices.empty()) {
+        cur[part.name] = value;
+        break;
       }
-      cur.reset(cur[parts[i]]);  // rebind the handle (plain assignment would overwrite the node)
+      YAML::Node next = cur[part.name];
+      if (part.indices.empty() && (!next.IsDefined() || next.IsNull())) {
+        cur[part.name] = YAML::Node(YAML::NodeType::Map);
+      } else if (part.indices.empty() && !next.IsMap()) {
+        throw InputError(where + ": " + path + " is not a section");
+      }
+      cur.reset(cur[part.name]);  // rebind the handle (plain assignment would overwrite the node)
+      for (std::size_t j = 0; j < part.indices.size(); ++j) {
+        const std::size_t index = part.indices[j];
+        if (!cur.IsSequence()) throw InputError(where + ": " + path + " is not a list in the configuration");
+        if (index >= cur.size()) {
+          throw InputError(where + ": " + path + " has " + std::to_string(cur.size()) + " entries: index " +
+                           std::to_string(index) + " is outside " +
+                           (cur.size() == 0 ? std::string("an empty list") : "0.." + std::to_string(cur.size() - 1)));
+        }
+        path += "[" + std::to_string(index) + "]";
+        if (last && j + 1 == part.indices.size()) {
+          cur[index] = value;
+        } else {
+          cur.reset(cur[index]);
+        }
+      }
+      if (!last && !cur.IsMap()) throw InputError(where + ": " + path + " is not a section");
     }
-    cur[parts.back()] = value;
     source.overrides[key] = flag;
   }
   return root;

@@ -78,7 +78,9 @@ TEST(dynamics_actuators, OneLimitForAllRodsEqualsThePerRodRuleBitForBit) {
     const Eigen::Vector3d m(u(rng), u(rng), u(rng));
     double worst = 0.0;
     for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(m[a]) / 30.0);
-    const Eigen::Vector3d expected = worst > 1.0 ? Eigen::Vector3d(m * (1.0 / worst)) : m;
+    // The per-rod rule: one common scale, then the hard limit (the scale may round one ulp over).
+    const Eigen::Vector3d expected =
+        worst > 1.0 ? Eigen::Vector3d((m * (1.0 / worst)).cwiseMax(-30.0).cwiseMin(30.0)) : m;
     const ActuatorOutput out = ApplyActuators(m, 0.0, 0.0, B, limits);
     ASSERT_EQ(out.rod_saturated, worst > 1.0) << i;
     ASSERT_EQ(out.m_B_Am2.x(), expected.x()) << i;
@@ -157,7 +159,7 @@ TEST(dynamics_actuators, DutyCycleMeanDipoleIsDutyTimesCommand) {
     for (const double duty : {1.0, 0.8, 0.5, 0.3, 0.05}) {
       ActuatorLimits limits;
       limits.rod_duty_cycle = duty;
-      const RodWheelActuators rods(limits, steps);
+      const RodWheelActuators rods(limits, steps, 0.1);
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int k = 0; k < steps; ++k) sum += rods.Apply({Eigen::Vector3d::Zero(), m_cmd, 0.0}, 0.0, B, k).m_B_Am2;
       EXPECT_LT((sum / steps - duty * m_cmd).norm(), 1e-14 * m_cmd.norm()) << steps << " steps, duty " << duty;
@@ -185,6 +187,47 @@ TEST(dynamics_actuators, RodAxesLimitsAndResolution) {
   limits.max_rod_dipole_Am2 = {4.9, 5.0, 10.0};
   out = ApplyActuators({4.9, 0.0, 0.0}, 0.0, 0.0, Eigen::Vector3d(0, 0, 1e-5), limits);
   EXPECT_DOUBLE_EQ(out.m_B_Am2.x(), 4.5);
+}
+
+// The rod limit is hard (truth: the limit itself). A command whose scale 1/ratio rounds up would
+// deliver one ulp over the limit; a search over commands near the limit finds such cases and every
+// delivered |m_i| stays ≤ its limit, the direction kept to the last bits.
+TEST(dynamics_actuators, ScaledRodDipolesNeverExceedTheLimitByAnUlp) {
+  ActuatorLimits limits;
+  limits.max_rod_dipole_Am2 = {30.0, 30.0, 30.0};
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> big(30.0, 300.0), any(-300.0, 300.0);
+  for (int i = 0; i < 200000; ++i) {
+    const Eigen::Vector3d m_cmd(big(rng) * (i % 2 ? 1 : -1), 0.0, any(rng));
+    const ActuatorOutput out = ApplyActuators(m_cmd, 0.0, 0.0, Eigen::Vector3d(0, 1e-5, 0), limits);
+    ASSERT_LE(std::fabs(out.m_B_Am2.x()), 30.0) << m_cmd.transpose();
+    ASSERT_LE(std::fabs(out.m_B_Am2.z()), 30.0) << m_cmd.transpose();
+    ASSERT_NEAR(out.m_B_Am2.z() / out.m_B_Am2.x(), m_cmd.z() / m_cmd.x(), 1e-14 * std::fabs(m_cmd.z() / m_cmd.x()) + 1e-300);
+  }
+}
+
+// The wheel's momentum limit is hard (truth: h after a step is h − τ_w·dt exactly for a held torque,
+// the plant's ḣ_w = −τ_w): stepping the momentum with the delivered torque from inside the limit,
+// a full torque that would cross it is cut to end the step at the limit, and it never goes beyond.
+TEST(dynamics_actuators, WheelMomentumNeverCrossesItsLimitWithTheStepLookAhead) {
+  ActuatorLimits limits;
+  limits.max_wheel_momentum_Nms = 4.0;
+  limits.max_wheel_torque_Nm = 0.1;
+  const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+  const double dt = 0.1;
+  // 3.995 N·m·s with −0.1 N·m over 0.1 s would end at 4.005: cut to end at 4.
+  ActuatorOutput out = ApplyActuators(none, -0.1, 3.995, none, limits, 1.0, dt);
+  EXPECT_TRUE(out.wheel_saturated);
+  EXPECT_NEAR(3.995 - out.tau_wheel_Nm * dt, 4.0, 1e-15);
+  // Random walks in both directions never leave [−4, 4].
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> tau(-0.3, 0.3);
+  double h = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double cmd = tau(rng) + (i / 20000 % 2 ? 0.05 : -0.05);  // drift pushes on the limits
+    h -= ApplyActuators(none, cmd, h, none, limits, 1.0, dt).tau_wheel_Nm * dt;
+    ASSERT_LE(std::fabs(h), 4.0 + 1e-15) << "step " << i;
+  }
 }
 
 }  // namespace

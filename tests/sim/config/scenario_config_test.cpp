@@ -181,6 +181,26 @@ TEST_F(ConfigFile, BadSetValueNamesTheFlag) {
   EXPECT_NE(msg.find("--set orbit.nonsense=3: orbit.nonsense: unknown key"), std::string::npos) << msg;
 }
 
+// List entries are addressed by index in --set, nested too; a bad index or a key of an entry names
+// the flag (truth: the values read back, and the flag text in each message).
+TEST_F(ConfigFile, SetIndexesIntoLists) {
+  const std::string p = Write(kMinimal + "  - {name: q, model: {model: IGRF12, kind: quadrupole}}\n");
+  const ScenarioConfig c = LoadScenarioConfig(p, {"loops[1].model.kind=degree", "loops[1].model.degree=3",
+                                                  "commands[0].yaw_deg=5", "loops[0].name=truth_only"});
+  EXPECT_EQ(c.loops[1].model.kind, FieldModelKind::kDegree);
+  EXPECT_EQ(c.loops[1].model.degree, 3);
+  EXPECT_DOUBLE_EQ(c.commands[0].angles_rad[2], 5.0 * kDegToRad);
+  EXPECT_EQ(c.loops[0].name, "truth_only");
+  std::string msg = ErrorOf(kMinimal, {"loops[7].model.degree=3"});
+  EXPECT_NE(msg.find("--set loops[7].model.degree=3: loops has 1 entries: index 7 is outside 0..0"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal, {"orbit[0].x=1"});
+  EXPECT_NE(msg.find("--set orbit[0].x=1: orbit is not a list in the configuration"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal, {"loops[one].name=x"});
+  EXPECT_NE(msg.find("--set loops[one].name=x: loops[one]: a list index is written [N]"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + "  - {name: q, model: {model: IGRF12, kind: quadrupole}}\n", {"loops[1].model.degre=3"});
+  EXPECT_NE(msg.find("--set loops[1].model.degre=3: loops[1].model.degre: unknown key"), std::string::npos) << msg;
+}
+
 TEST(PaperConfig, LoadsWithTheSectionFourFiveValues) {
   const ScenarioConfig c = LoadScenarioConfig(kPaperConfig);
   // Paper Section 4.5: I = diag(30, 40, 20), 500 km sun-synchronous, gains, commands roll 5°, yaw −3°.

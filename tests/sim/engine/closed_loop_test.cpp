@@ -178,6 +178,9 @@ TEST(ClosedLoop, RunOutsideTheModelsValidityIsRejectedAndWritesNothing) {
     EXPECT_FALSE(fs::exists(dir.path() / "new")) << "an empty output directory was left behind";
   };
   expect_error({"epoch=2021-01-01T00:00:00Z"}, "epoch = 2021-01-01T00:00:00.000Z: model IGRF12");
+  // The message names the key that chose the model: the truth, or the first loop flying it.
+  expect_error({"epoch=2021-01-01T00:00:00Z"}, "(field.truth.model = IGRF12: name a model valid then, e.g. IGRF14");
+  expect_error({"epoch=2026-12-21T00:00:00Z", "field.truth.model=IGRF14"}, "(loops[1].model.model = IGRF12:");
   // Starts 5 minutes before the end of validity; the 600 s run ends 5 minutes after it.
   expect_error({"epoch=2019-12-31T23:55:00Z"}, "epoch + duration_s = 2020-01-01T00:05:00.000Z (the run's end)");
 
@@ -249,6 +252,22 @@ TEST(LoopEnvironmentSun, EnabledStepsCarryTheEphemerisAndTheConfiguredShadow) {
                 IlluminatedFraction(c.environment.shadow, env.sample().r_I_m, expected.r_Sun_I_m));
     }
   }
+}
+
+// The default model (truth: the validity window printed in data/igrf/IGRF14.SHC, 2025.0–2030.0):
+// a scenario that names no model for its truth and its loops flies IGRF-14, so a run dated now
+// works, and its truth is the same field as naming IGRF14 explicitly.
+TEST(ClosedLoop, ScenariosThatNameNoModelFlyIgrf14) {
+  ScenarioConfig unnamed = Short({"epoch=2026-12-21T00:00:00Z"});
+  unnamed.field.truth.model = FieldSpec{}.model;
+  for (LoopConfig& loop : unnamed.loops) loop.model.model = FieldSpec{}.model;
+  EXPECT_EQ(unnamed.field.truth.model, "IGRF14");
+  const ScenarioConfig named = Short({"epoch=2026-12-21T00:00:00Z", "field.truth.model=IGRF14",
+                                      "loops[1].model.model=IGRF14", "loops[2].model.model=IGRF14"});
+  LoopEnvironment a(unnamed), b(named);
+  a.Update(100, true);
+  b.Update(100, true);
+  EXPECT_EQ(a.B_true_I_T(), b.B_true_I_T());
 }
 
 }  // namespace
