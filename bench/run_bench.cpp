@@ -13,6 +13,8 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "sim/engine/closed_loop.hpp"
 #include "sim/io/general_format.hpp"
@@ -45,6 +47,32 @@ void BM_PaperManeuver(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PaperManeuver)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The cost of the environment torques on the paper maneuver, logging off:
+//   BM_PaperManeuverDisturbed/0  as BM_PaperManeuver/0 (no disturbance)
+//   BM_PaperManeuverDisturbed/1  every source on: gravity gradient, a residual dipole, drag on a
+//                                1.0 × 1.2 × 0.8 m box with Harris–Priester density (the Sun and the
+//                                bulge every step) and solar radiation pressure on the same box
+// The overhead is the ratio of the medians of /1 and /0 (run them interleaved:
+// --benchmark_enable_random_interleaving=true --benchmark_repetitions=N).
+void BM_PaperManeuverDisturbed(benchmark::State& state) {
+  std::vector<std::string> sets{"output.log_interval_s=0"};
+  if (state.range(0) == 1) {
+    sets.insert(sets.end(), {"disturbances.gravity_gradient=true", "disturbances.residual_dipole_Am2=[0.05, 0, 0.02]",
+                             "disturbances.aerodynamic=true", "disturbances.solar_radiation=true",
+                             "spacecraft.box={dimensions_m: [1.0, 1.2, 0.8], com_offset_B_m: [0, 0, 0.05], "
+                             "specular: 0.1, diffuse: 0.2}",
+                             "environment.atmosphere=harris_priester"});
+  }
+  const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, sets);
+  for (auto _ : state) {
+    const magsim::RunSummary s = magsim::RunClosedLoop(config);
+    benchmark::DoNotOptimize(s.loops.data());
+  }
+  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(config.StepCount()) * state.iterations(),
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PaperManeuverDisturbed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The parts of the logging overhead, each alone on one thread:
 //   BM_PaperManeuverSamplesOnly  the simulation producing its 1 Hz samples into a sink that drops them

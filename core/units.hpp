@@ -20,5 +20,8 @@ inline constexpr schema::Unit kNewtonMetreSeconds{"N·m·s", 1.0};
 inline constexpr schema::Unit kNewtonMetresPerRadian{"N·m/rad", 1.0};
 inline constexpr schema::Unit kAmpereSquareMetres{"A·m²", 1.0};
 inline constexpr schema::Unit kKilogramSquareMetres{"kg·m²", 1.0};
+inline constexpr schema::Unit kMetres{"m", 1.0};
+inline constexpr schema::Unit kSquareMetres{"m²", 1.0};
+inline constexpr schema::Unit kKilogramsPerCubicMetre{"kg/m³", 1.0};
 
 }  // namespace magsim::units

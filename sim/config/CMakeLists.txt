@@ -11,4 +11,4 @@ add_library(magsim_config
 )
 target_include_directories(magsim_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(magsim_config PUBLIC magsim_io magsim_fieldmodels magsim_orbits magsim_environment magsim_dynamics
-                                           magsim_control magsim_sensors)
+                                           magsim_disturbances magsim_control magsim_sensors)

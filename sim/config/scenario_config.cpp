@@ -149,6 +149,9 @@ void ScenarioConfig::Validate(const schema::Checker& check) const {
     check.Require(reference != loops.end(), "penalty.reference", "must name one of the loops");
     check.Require(!reference->ideal(), "penalty.reference", "must be an allocation loop (the ideal loop has no field)");
   }
+  const char* const no_surface = "needs the spacecraft's outer surface: give spacecraft.surfaces or spacecraft.box";
+  check.Require(!disturbances.aerodynamic || spacecraft.surface.HasFacets(), "disturbances.aerodynamic", no_surface);
+  check.Require(!disturbances.solar_radiation || spacecraft.surface.HasFacets(), "disturbances.solar_radiation", no_surface);
   check.Require(log_interval_s == 0.0 || StepsPerLogSample() > 0, "output.log_interval_s",
                 "must be 0 (no logs) or a positive whole multiple of step_s");
   ValidateModes(*this, check);

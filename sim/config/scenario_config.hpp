@@ -22,6 +22,7 @@
 #include "core/time.hpp"
 #include "dynamics/actuators.hpp"
 #include "dynamics/disturbances/disturbance_config.hpp"
+#include "dynamics/disturbances/surfaces_config.hpp"
 #include "dynamics/spacecraft_config.hpp"
 #include "environment/environment_config.hpp"
 #include "environment/field_spec.hpp"
@@ -88,6 +89,22 @@ struct FlightModesConfig {
   bool HasBdot() const;
 };
 
+/// Section `spacecraft`: the mass properties and initial state (dynamics/spacecraft_config.hpp) and
+/// the outer surface of the surface-force disturbances (dynamics/disturbances/surfaces_config.hpp).
+struct SpacecraftSection : SpacecraftConfig {
+  SurfacesConfig surface;
+
+  template <class V>
+  void Describe(V& v) {
+    SpacecraftConfig::Describe(v);
+    surface.Describe(v);
+  }
+  void Validate(const schema::Checker& check) const {
+    SpacecraftConfig::Validate(check);
+    surface.Validate(check);
+  }
+};
+
 struct ScenarioConfig {
   std::string name;                    ///< configuration file stem (names the default output directory)
   std::string source_file;             ///< the configuration file as given
@@ -97,7 +114,7 @@ struct ScenarioConfig {
   double step_s{0.5};
   std::uint64_t seed{0};               ///< run seed of every noise stream
   OrbitConfig orbit;
-  SpacecraftConfig spacecraft;
+  SpacecraftSection spacecraft;
   ControllerConfig controller;
   std::vector<AttitudeCommand> commands;
   ActuatorLimits actuators;

@@ -1,7 +1,9 @@
 #include "closed_loop.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include <Eigen/Geometry>
 
@@ -57,7 +59,7 @@ class Simulation {
         control_ratio_(c.StepsPerControlSample()),
         log_ratio_(sink ? c.StepsPerLogSample() : 0) {
     LogLayout layout;
-    columns_ = DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+    columns_ = DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), c.disturbances.SurfaceForces());
     row_.assign(layout.width(), 0.0);
     LoopBuildContext build{c, environment_, InitialBodyState(c, environment_.orbit()), inertia_};
     if (c.FliesFlightModes()) {
@@ -67,8 +69,15 @@ class Simulation {
     }
     loops_.reserve(c.loops.size());
     for (std::size_t i = 0; i < c.loops.size(); ++i) loops_.push_back(MakeLoop(build, i));
-    for (const DisturbanceEntry& d : kDisturbances) {
-      if (auto stage = d.make(c.disturbances, inertia_)) disturbances_.push_back(std::move(stage));
+    disturbances_ = MakeDisturbances(c, environment_, inertia_);
+    T_sources_B_.fill(Eigen::Vector3d::Zero());
+    if (columns_.disturbances) {  // per-source torques: log columns and statistics
+      for (Loop& L : loops_) {
+        for (const DisturbanceEntry& d : kDisturbances) L.metrics.metrics.disturbance_torques.push_back({std::string(d.name)});
+      }
+      for (const DisturbanceStage& d : disturbances_) {
+        for (Loop& L : loops_) L.metrics.metrics.disturbance_torques[d.source].on = true;
+      }
     }
     stepping_.reserve(loops_.size());
   }
@@ -163,21 +172,33 @@ class Simulation {
       return;
     }
     L.m_delivered_B_Am2 = out.m_B_Am2;
-    if (log_now) Log(li, t, attitude, B_true_B, &out);
     Eigen::Vector3d T_ext_B = out.T_mag_B_Nm;
-    const DisturbanceInputs disturbance_inputs{R_BI, sample.r_I_m, B_true_B};
-    for (const auto& d : disturbances_) T_ext_B += d->Torque_B_Nm(disturbance_inputs);
+    const DisturbanceInputs disturbance_inputs{R_BI,
+                                               sample.r_I_m,
+                                               B_true_B,
+                                               environment_.v_I_m_s(),
+                                               environment_.sun().r_Sun_I_m,
+                                               environment_.illuminated_fraction(),
+                                               t};
+    for (const DisturbanceStage& d : disturbances_) {
+      const Eigen::Vector3d T_B = d.stage->Torque_B_Nm(disturbance_inputs);
+      T_ext_B += T_B;
+      if (columns_.disturbances) T_sources_B_[d.source] = T_B;
+    }
+    if (log_now) Log(li, t, attitude, B_true_B, &out);
     if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, out, L.allocation.near_singular, c_.step_s)) {
       StopNonFinite(L, t, FiniteCommandAndOutputs(L.law_output, out) ? "an effort integral" : kNonFiniteOutputs);
       return;
     }
+    if (columns_.disturbances) L.metrics.AccumulateDisturbances(T_sources_B_, c_.step_s);
     bodies_.Set(stepping_.size(), L.body, T_ext_B, out.tau_wheel_Nm);
     stepping_.push_back(li);
   }
 
   void Log(std::size_t li, double t, const Eigen::Vector3d& attitude, const Eigen::Vector3d& B_true_B,
            const ActuatorOutput* out) {
-    loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data());
+    loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data(),
+                      out ? std::span<const Eigen::Vector3d>(T_sources_B_) : std::span<const Eigen::Vector3d>());
     sink_(li, LogRow(row_.data(), row_.size()));
   }
 
@@ -188,7 +209,9 @@ class Simulation {
   LoopEnvironment environment_;
   CommandSchedule schedule_;
   std::vector<Loop> loops_;
-  std::vector<std::unique_ptr<Disturbance>> disturbances_;  ///< the registry's sources that are on, in its order
+  std::vector<DisturbanceStage> disturbances_;  ///< the registry's sources that are on, in its order
+  /// This step's torque of every source (zero when off), for the log columns and the statistics.
+  std::array<Eigen::Vector3d, kDisturbances.size()> T_sources_B_;
   RigidBodyBatch bodies_;
   std::vector<std::size_t> stepping_;  ///< the loops whose bodies are in `bodies_` this step
   LoopColumns columns_;
@@ -204,13 +227,13 @@ class Simulation {
 
 LogLayout LoopLogLayout(const ScenarioConfig& c) {
   LogLayout layout;
-  DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+  DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), c.disturbances.SurfaceForces());
   return layout;
 }
 
 LoopColumns LoopLogColumns(const ScenarioConfig& c) {
   LogLayout layout;
-  return DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+  return DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), c.disturbances.SurfaceForces());
 }
 
 double PenaltyPercent(double e_model, double e_reference) {

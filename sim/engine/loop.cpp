@@ -4,7 +4,8 @@
 
 namespace magsim {
 
-LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names) {
+LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names,
+                               bool disturbance_columns) {
   LoopColumns c;
   c.time = layout.Add("time_s");
   c.attitude = layout.Add("roll_deg", kRadToDeg);
@@ -27,6 +28,11 @@ LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vect
     layout.Add("pitch_est_deg", kRadToDeg);
     layout.Add("yaw_est_deg", kRadToDeg);
     c.rods_on = layout.Add("rods_on");
+  }
+  c.disturbances = disturbance_columns;
+  if (disturbance_columns) {
+    c.T_sources = layout.numeric().size();
+    for (const DisturbanceEntry& d : kDisturbances) layout.AddXyz("T_" + std::string(d.column), "_Nm");
   }
   c.mode = !mode_names.empty();
   if (c.mode) {

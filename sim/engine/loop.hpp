@@ -12,6 +12,7 @@
 /// disturb (dynamics/disturbances/), integrate (dynamics/rigid_body_batch.hpp, all loops together)
 /// and record (metrics from the truth, sim/engine/loop_metrics.hpp; log rows, log_layout.hpp).
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,7 @@
 #include "control/laws/control_law.hpp"
 #include "control/modes/flight_modes.hpp"
 #include "dynamics/actuator_stage.hpp"
+#include "dynamics/disturbances/disturbance.hpp"
 #include "dynamics/rigid_body.hpp"
 #include "estimation/attitude_estimator.hpp"
 #include "sensors/measurement.hpp"
@@ -41,13 +43,19 @@ struct LoopColumns {
   std::size_t time, attitude, rate, T_c, T_applied, m_x, m_z, tau_wheel, h_wheel, B_used, B_true;
   bool sensors{false};  ///< the run models sensors or non-default rods: the sensor columns follow
   std::size_t m_y{0}, b_meas{0}, attitude_est{0}, rods_on{0};
+  /// The run has a surface-force disturbance: T_<source>_x…z_Nm of every registry source follow, body
+  /// axes, zeros for a source that is off.
+  bool disturbances{false};
+  std::size_t T_sources{0};
   bool mode{false};     ///< the run flies flight modes: the last column is the mode's name
   std::size_t mode_index{0};
 };
 
 /// Declares the loop-log columns in `layout` (the paper configuration's 23, then the 8 sensor
-/// columns when sensor_columns, then `mode` when mode_names is not empty).
-LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names);
+/// columns when sensor_columns, then 3 per disturbance source (kDisturbances' order) when
+/// disturbance_columns, then `mode` when mode_names is not empty).
+LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names,
+                               bool disturbance_columns = false);
 
 struct Loop {
   // Stages.
@@ -97,9 +105,11 @@ struct Loop {
   std::size_t mode() const { return modes ? modes->sequencer().active() : 0; }
 
   /// One log row (SI values in the slots of `columns`). `out`: this step's actuator outputs, or null
-  /// at the final instant (nothing is applied after it: zeros).
+  /// at the final instant (nothing is applied after it: zeros). T_sources_B_Nm: this step's torque of
+  /// every disturbance source in kDisturbances' order (empty: zeros, as at the final instant).
   void Record(const LoopColumns& columns, double t_s, const Eigen::Vector3d& attitude_rad,
-              const Eigen::Vector3d& B_true_B_T, const ActuatorOutput* out, double* row) const {
+              const Eigen::Vector3d& B_true_B_T, const ActuatorOutput* out, double* row,
+              std::span<const Eigen::Vector3d> T_sources_B_Nm = {}) const {
     const auto put3 = [row](std::size_t slot, const Eigen::Vector3d& v) {
       row[slot] = v.x();
       row[slot + 1] = v.y();
@@ -121,6 +131,11 @@ struct Loop {
       put3(columns.b_meas, measurement.b_meas_B_T);
       put3(columns.attitude_est, measurement.attitude_est_rad);
       row[columns.rods_on] = out ? out->rod_on_fraction : 0.0;
+    }
+    if (columns.disturbances) {
+      for (std::size_t i = 0; i < kDisturbances.size(); ++i) {
+        put3(columns.T_sources + 3 * i, T_sources_B_Nm.empty() ? Eigen::Vector3d::Zero() : T_sources_B_Nm[i]);
+      }
     }
     if (columns.mode) row[columns.mode_index] = static_cast<double>(mode());
   }

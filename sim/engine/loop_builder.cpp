@@ -1,5 +1,6 @@
 #include "loop_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -88,6 +89,26 @@ double ResolveBdotGain(const ScenarioConfig& c, OrbitPropagator& orbit, const Ei
   const Eigen::Vector3d axis_I = R_IE(GreenwichMeanSiderealAngle(c.epoch)) * DipoleAxis_E(g1[0], g1[1], g1[2]);
   const double xi_m = OrbitToMagneticEquatorAngle_rad(s0.r_I_m.cross(s0.v_I_m_s), axis_I);
   return AvanziniGiuliettiGain_Nms(n_rad_s, SmallestPrincipalInertia_kgm2(inertia), xi_m);
+}
+
+std::vector<DisturbanceStage> MakeDisturbances(const ScenarioConfig& c, LoopEnvironment& environment,
+                                               const Eigen::Matrix3d& inertia_kgm2) {
+  double inclination_rad = 0.0;  // read by harris_priester_exponent: by_inclination only
+  if (c.disturbances.aerodynamic && c.environment.atmosphere == AtmosphereModel::kHarrisPriester) {
+    const OrbitState s = environment.orbit().At(0.0);
+    const Eigen::Vector3d h = s.r_I_m.cross(s.v_I_m_s);  // the orbit normal: cos i = ĥ·ẑ
+    inclination_rad = std::acos(std::clamp(h.z() / h.norm(), -1.0, 1.0));
+  }
+  const std::vector<Facet> facets = c.spacecraft.surface.Facets();
+  const DisturbanceSetup setup{c.disturbances, inertia_kgm2, facets, c.environment.Atmosphere(inclination_rad)};
+  std::vector<DisturbanceStage> stages;
+  for (std::size_t i = 0; i < kDisturbances.size(); ++i) {
+    auto stage = kDisturbances[i].make(setup);
+    if (!stage) continue;
+    if (kDisturbances[i].reads_sun(setup)) environment.EnableSun();
+    stages.push_back({std::move(stage), i});
+  }
+  return stages;
 }
 
 Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {

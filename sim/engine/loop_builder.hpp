@@ -5,9 +5,12 @@
 /// methods (control/allocation/allocator.hpp) and actuators. The ideal loop is the same chain with
 /// an identity allocation and actuators that apply T_c as it is.
 #include <cstddef>
+#include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
+#include "dynamics/disturbances/disturbance.hpp"
 #include "dynamics/rigid_body.hpp"
 #include "environment/field_source.hpp"
 #include "orbits/orbit_propagator.hpp"
@@ -41,6 +44,18 @@ double ResolveBdotGain(const ScenarioConfig& config, OrbitPropagator& orbit, con
 
 /// n = sqrt(μ/a³) with a from the epoch state by vis-viva [rad/s]. Calls orbit.At(0) once.
 double EpochMeanMotion_rad_s(OrbitPropagator& orbit);
+
+/// A disturbance stage that is on, with the index of its registry entry (kDisturbances).
+struct DisturbanceStage {
+  std::unique_ptr<Disturbance> stage;
+  std::size_t source;  ///< index in kDisturbances (its log columns)
+};
+
+/// The disturbance stages the configuration turns on, in the registry's order (the order of the
+/// sum), and the Sun in the environment when one of them reads it (SRP; Harris–Priester density).
+/// Calls orbit.At(0) for harris_priester_exponent: by_inclination. Throws InputError.
+std::vector<DisturbanceStage> MakeDisturbances(const ScenarioConfig& config, LoopEnvironment& environment,
+                                               const Eigen::Matrix3d& inertia_kgm2);
 
 /// Loop `index` of the configuration; registers its on-board model with the environment. Throws
 /// InputError for unusable settings (limits, model files).

@@ -44,6 +44,7 @@ void LoopEnvironment::Update(long long k, bool control_sample) {
   time_s_ = t;
   const OrbitState s = orbit_->At(t);
   sample_.r_I_m = s.r_I_m;
+  v_I_m_s_ = s.v_I_m_s;
   sample_.R_OI = R_OI(s.r_I_m, s.v_I_m_s);
   sample_.R_IE = R_IE(GreenwichMeanSiderealAngle(config_.epoch.PlusSeconds(t)));
   sample_.r_E_m = sample_.R_IE.transpose() * s.r_I_m;

@@ -50,6 +50,8 @@ class LoopEnvironment {
   OrbitPropagator& orbit() { return *orbit_; }
   const FieldSource& truth() const { return truth_; }
   const OrbitSample& sample() const { return sample_; }
+  /// The satellite's velocity in I at the current step [m/s] (the aerodynamic stage's flow).
+  const Eigen::Vector3d& v_I_m_s() const { return v_I_m_s_; }
   const Eigen::Vector3d& B_true_I_T() const { return B_true_I_; }
   /// The orbital frame's rate w_OI_O at the last control sample [rad/s] (the on-board orbit knowledge
   /// the estimators use for the rate relative to O).
@@ -66,6 +68,7 @@ class LoopEnvironment {
   std::vector<std::unique_ptr<FieldSource>> models_;
   std::vector<Eigen::Vector3d> model_field_I_;
   OrbitSample sample_;
+  Eigen::Vector3d v_I_m_s_{Eigen::Vector3d::Zero()};
   double time_s_{0.0};
   bool sun_enabled_{false};
   SunPosition sun_{Eigen::Vector3d::Zero(), 0.0};

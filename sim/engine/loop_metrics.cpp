@@ -20,6 +20,10 @@ void MetricsRecorder::Finish(double h_w, double end_time_s, double dt, bool aliv
   for (double e : M.final_error_rad) worst = std::max(worst, std::fabs(e));
   M.converged = alive && worst <= convergence_tolerance_rad_;
   if (!alive) M.settling_time_s = std::nan("");
+  for (DisturbanceTorqueStats& d : M.disturbance_torques) {
+    d.rms_Nm = d.time_s > 0.0 ? std::sqrt(d.integral_T2_N2m2s / d.time_s) : 0.0;
+    d.max_Nm = std::sqrt(d.max_T2_N2m2);
+  }
 }
 
 }  // namespace magsim

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,18 @@
 #include "core/attitude.hpp"
 
 namespace magsim {
+
+/// One disturbance source's torque over a loop's run (written when the run has a surface-force
+/// disturbance): RMS = sqrt(∫|T|² dt / ∫dt) and the largest |T| of the steps flown.
+struct DisturbanceTorqueStats {
+  std::string source;          ///< the registry name (kDisturbances)
+  bool on{false};              ///< the configuration turns it on (else both numbers are 0)
+  double integral_T2_N2m2s{0.0};  ///< ∫|T|² dt [N²·m²·s]
+  double time_s{0.0};          ///< ∫dt over the steps flown [s]
+  double rms_Nm{0.0};          ///< [N·m], set by MetricsRecorder::Finish
+  double max_T2_N2m2{0.0};     ///< max |T|² [N²·m²] (the square root is taken once, at the end)
+  double max_Nm{0.0};          ///< max |T| [N·m], set by MetricsRecorder::Finish
+};
 
 struct LoopMetrics {
   std::string name;
@@ -41,6 +54,8 @@ struct LoopMetrics {
   /// Flown modes {mode index, start_s, end_s (NaN: still active at the end)}; empty without `modes`.
   std::vector<ModeInterval> modes;
   double detumble_time_s{std::nan("")};  ///< end of the first bdot mode; NaN if it never ended or none
+  /// Per disturbance source in kDisturbances' order; empty without a surface-force disturbance.
+  std::vector<DisturbanceTorqueStats> disturbance_torques;
 };
 
 class MetricsRecorder {
@@ -55,6 +70,9 @@ class MetricsRecorder {
   /// The new sums are committed only when all are finite (a huge finite dipole can overflow m·m);
   /// returns false, changing nothing, otherwise.
   bool Accumulate(const Eigen::Vector3d& T_c_B_Nm, const ActuatorOutput& out, bool near_singular, double dt_s);
+  /// One step of length dt_s [s] with the torque of every disturbance source (kDisturbances' order;
+  /// call only when metrics.disturbance_torques holds one entry per source).
+  void AccumulateDisturbances(std::span<const Eigen::Vector3d> T_sources_B_Nm, double dt_s);
   /// At the last step (t = duration): the final true attitude and error [rad].
   void RecordFinal(const Eigen::Vector3d& attitude_rad, const Eigen::Vector3d& error_rad);
   /// After the run: settling time and convergence (alive = the state stayed finite; a stopped loop
@@ -106,5 +124,14 @@ inline bool MetricsRecorder::Accumulate(const Eigen::Vector3d& T_c_B, const Actu
   return true;
 }
 
+inline void MetricsRecorder::AccumulateDisturbances(std::span<const Eigen::Vector3d> T_sources, double dt) {
+  for (std::size_t i = 0; i < T_sources.size(); ++i) {
+    DisturbanceTorqueStats& d = metrics.disturbance_torques[i];
+    const double T2 = T_sources[i].squaredNorm();
+    d.integral_T2_N2m2s += T2 * dt;
+    d.time_s += dt;
+    d.max_T2_N2m2 = std::max(d.max_T2_N2m2, T2);
+  }
+}
 
 }  // namespace magsim

@@ -222,6 +222,18 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
     j.Integer("rod_saturated_steps", L.rod_saturated_steps);
     j.Integer("wheel_saturated_steps", L.wheel_saturated_steps);
     j.Integer("near_singular_steps", L.near_singular_steps);
+    if (!L.disturbance_torques.empty()) {  // a run with a surface-force disturbance
+      j.BeginArray("disturbance_torques");
+      for (const DisturbanceTorqueStats& d : L.disturbance_torques) {
+        j.BeginObject();
+        j.String("source", d.source);
+        j.Bool("on", d.on);
+        j.Number("rms_Nm", d.rms_Nm);  // sqrt(∫|T|² dt / ∫dt), body axes
+        j.Number("max_Nm", d.max_Nm);
+        j.EndObject();
+      }
+      j.EndArray();
+    }
     if (!c.flight.modes.empty()) {
       j.BeginArray("modes");
       for (const ModeInterval& m : L.modes) {

@@ -127,6 +127,29 @@ void PrintEffortTable(const ScenarioConfig& c, const RunSummary& s, std::ostream
                   L.status != "ok" ? L.status.c_str() : L.converged ? "yes" : "NO", sat);
     out << line;
   }
+  if (!s.loops.empty() && !s.loops.front().disturbance_torques.empty()) {  // a surface-force disturbance is on
+    out << "\ndisturbance torque, RMS / max |T| [N·m]:\n";
+    std::snprintf(line, sizeof line, "%-10s", "loop");
+    out << line;
+    for (const DisturbanceTorqueStats& d : s.loops.front().disturbance_torques) {
+      std::snprintf(line, sizeof line, " %21.21s", d.source.c_str());
+      out << line;
+    }
+    out << '\n';
+    for (const LoopMetrics& L : s.loops) {
+      std::snprintf(line, sizeof line, "%-10s", L.name.c_str());
+      out << line;
+      for (const DisturbanceTorqueStats& d : L.disturbance_torques) {
+        if (d.on) {
+          std::snprintf(line, sizeof line, " %10.3g/%10.3g", d.rms_Nm, d.max_Nm);
+        } else {
+          std::snprintf(line, sizeof line, " %21s", "off");
+        }
+        out << line;
+      }
+      out << '\n';
+    }
+  }
   if (std::isfinite(s.bdot_gain_resolved) && c.flight.bdot) {
     const BdotConfig& b = *c.flight.bdot;
     std::snprintf(line, sizeof line, "\nB-dot %s gain k = %.6g %s%s\n", std::string(NameOf(b.variant, kBdotVariantNames)).c_str(),

@@ -5,3 +5,4 @@ magsim_add_test(disturbances_aerodynamic_torque_test aerodynamic_torque_test.cpp
 magsim_add_test(disturbances_srp_torque_test srp_torque_test.cpp LIBS magsim_disturbances)
 magsim_add_test(disturbances_documented_examples_test documented_examples_test.cpp
                 LIBS magsim_disturbances magsim_environment)
+magsim_add_test(disturbances_surface_stages_test surface_stages_test.cpp LIBS magsim_disturbances magsim_environment)

@@ -466,6 +466,25 @@ TEST(LocatedMessages, ModelDegreeInertiaAndOrbitErrorsNameTheKeyOrFlag) {
       << sso;
 }
 
+TEST(LocatedMessages, SurfaceAndAtmosphereKeysExitWith2NamingTheKey) {
+  const TempDir dir;
+  const std::string run = "run " + ShellQuote(std::string(MAGSIM_SOURCE_DIR) + "/configs/cubesat_3u_disturbances.yaml") + " --check ";
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box.specular=0.9", dir),
+                "spacecraft.box.diffuse = 0.2: specular + diffuse must not exceed 1", "box reflectivities");
+  ExpectRefused(RunMagsim(run + "--set environment.atmosphere=jacchia", dir),
+                "environment.atmosphere = jacchia: must be one of exponential, harris_priester, constant", "atmosphere word");
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box=null", dir),
+                "disturbances.aerodynamic = true: needs the spacecraft's outer surface", "no facets");
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box=null --set " +
+                              ShellQuote("spacecraft.surfaces=[{area_m2: 0.01, normal_B: [0.7, 0.7, 0], cp_B_m: [0, 0, 0]}]"),
+                          dir),
+                "spacecraft.surfaces[0].normal_B = ", "normal not unit");
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box=null --set " +
+                              ShellQuote("spacecraft.surfaces=[{area_m2: -1, normal_B: [1, 0, 0], cp_B_m: [0, 0, 0]}]"),
+                          dir),
+                "spacecraft.surfaces[0].area_m2 = -1: must be within (0, 100] m²", "negative area");
+}
+
 TEST(LocatedMessages, LongValuesAreQuotedToAbout80Bytes) {
   // The helper: cut at 80 bytes on a UTF-8 boundary, the full size said, control bytes shown as '?'.
   EXPECT_EQ(QuoteForMessage("abc"), "\"abc\"");

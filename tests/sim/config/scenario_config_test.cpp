@@ -169,6 +169,73 @@ TEST_F(ConfigFile, LogDigitsDefaultAndRange) {
   EXPECT_NE(msg.find("output.log_digits = 9.5: must be an integer"), std::string::npos) << msg;
 }
 
+// The outer surface (spacecraft.surfaces / spacecraft.box), the atmosphere and the surface-force
+// switches: the documented rules of dynamics/disturbances/surfaces_config.hpp,
+// environment/environment_config.hpp and ScenarioConfig::Validate, each at its key.
+const std::string kPlate =
+    "spacecraft:\n"                                                         // line 17
+    "  surfaces:\n"                                                         // line 18
+    "    - {area_m2: 0.1, normal_B: [1, 0, 0], cp_B_m: [-0.1, 0, 0.02]}\n"  // line 19
+    "disturbances:\n"                                                       // line 20
+    "  aerodynamic: true\n";                                                // line 21
+
+TEST_F(ConfigFile, SurfacesBoxAndAtmosphereLoadWithTheirDefaults) {
+  ScenarioConfig c = LoadScenarioConfig(Write(kMinimal + kPlate));
+  ASSERT_EQ(c.spacecraft.surface.Facets().size(), 1u);
+  EXPECT_EQ(c.spacecraft.surface.Facets()[0].r_cp_B_m, Eigen::Vector3d(-0.1, 0, 0.02));
+  EXPECT_DOUBLE_EQ(c.spacecraft.surface.Facets()[0].drag_coefficient, 2.2);
+  EXPECT_TRUE(c.disturbances.aerodynamic);
+  EXPECT_EQ(c.environment.atmosphere, AtmosphereModel::kExponential);
+  c = LoadScenarioConfig(Write(kMinimal + "spacecraft:\n  box: {dimensions_m: [0.1, 0.1, 0.34], com_offset_B_m: [0, 0, 0.01]}\n"
+                                          "disturbances: {solar_radiation: true}\n"
+                                          "environment: {atmosphere: harris_priester}\n"));
+  EXPECT_EQ(c.spacecraft.surface.Facets().size(), 6u);
+  // by_inclination (the default): n = 2 + 4 sin²(60°) = 5 for a 60° orbit.
+  EXPECT_TRUE(c.environment.HarrisPriesterByInclination());
+  EXPECT_NEAR(c.environment.Atmosphere(60.0 * kDegToRad).harris_priester.cosine_exponent, 5.0, 1e-12);
+  c = LoadScenarioConfig(Write(kMinimal + kPlate + "environment: {atmosphere: harris_priester, harris_priester_exponent: 3}\n"));
+  EXPECT_EQ(c.environment.Atmosphere(60.0 * kDegToRad).harris_priester.cosine_exponent, 3.0);
+  c = LoadScenarioConfig(
+      Write(kMinimal + kPlate + "environment: {atmosphere: harris_priester, harris_priester_exponent: by_inclination}\n"));
+  EXPECT_NEAR(c.environment.Atmosphere(90.0 * kDegToRad).harris_priester.cosine_exponent, 6.0, 1e-12);
+  c = LoadScenarioConfig(Write(kMinimal + kPlate + "environment: {atmosphere: constant, density_kg_m3: 1.0e-12}\n"));
+  EXPECT_EQ(c.environment.Atmosphere(0.0).model, AtmosphereModel::kConstant);
+  EXPECT_DOUBLE_EQ(c.environment.Atmosphere(0.0).constant_density_kg_m3, 1e-12);
+}
+
+TEST_F(ConfigFile, BadSurfaceAndAtmosphereKeysNameTheKeyAndRule) {
+  std::string msg = ErrorOf(Replace(kMinimal + kPlate, "normal_B: [1, 0, 0]", "normal_B: [1, 0.1, 0]"));
+  EXPECT_NE(msg.find(path_ + ":19:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("spacecraft.surfaces[0].normal_B = "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must be a unit vector (|n| = 1 within 1e-6)"), std::string::npos) << msg;
+  msg = ErrorOf(Replace(kMinimal + kPlate, "area_m2: 0.1", "area_m2: -0.1"));
+  EXPECT_NE(msg.find("spacecraft.surfaces[0].area_m2 = -0.1: must be within (0, 100] m²"), std::string::npos) << msg;
+  msg = ErrorOf(Replace(kMinimal + kPlate, "cp_B_m: [-0.1, 0, 0.02]", "cp_B_m: [-0.1, 0, 0.02], specular: 0.7, diffuse: 0.5"));
+  EXPECT_NE(msg.find("spacecraft.surfaces[0].diffuse = 0.5: specular + diffuse must not exceed 1"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + "disturbances: {aerodynamic: true}\n");
+  EXPECT_NE(msg.find("disturbances.aerodynamic = true: needs the spacecraft's outer surface"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + "disturbances: {solar_radiation: true}\n");
+  EXPECT_NE(msg.find("disturbances.solar_radiation = true: needs the spacecraft's outer surface"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + kPlate + "environment: {atmosphere: msis}\n");
+  EXPECT_NE(msg.find(path_ + ":22:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("environment.atmosphere = msis: must be one of exponential, harris_priester, constant"), std::string::npos)
+      << msg;
+  msg = ErrorOf(kMinimal + kPlate + "environment: {density_kg_m3: 1.0e-12}\n");
+  EXPECT_NE(msg.find("environment.density_kg_m3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("atmosphere: constant"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + kPlate + "environment: {atmosphere: harris_priester, harris_priester_exponent: 7}\n");
+  EXPECT_NE(msg.find("environment.harris_priester_exponent = 7: must be within [2, 6], or by_inclination"), std::string::npos)
+      << msg;
+  msg = ErrorOf(Replace(kMinimal + kPlate, "  surfaces:\n", "  box: {dimensions_m: [0.1, 0.1, 0.34]}\n  surfaces:\n"));
+  EXPECT_NE(msg.find("spacecraft.box"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("give spacecraft.surfaces or spacecraft.box, not both"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + "spacecraft:\n  box: {dimensions_m: [0.1, 0.1, 0.34], com_offset_B_m: [0.06, 0, 0]}\n");
+  EXPECT_NE(msg.find("spacecraft.box.com_offset_B_m = "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("the centre of mass must lie inside the box"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal + "spacecraft:\n  box: {dimensions_m: [0.1, 0.1, 0.34], specular: 0.6, diffuse: 0.6}\n");
+  EXPECT_NE(msg.find("spacecraft.box.diffuse = 0.6: specular + diffuse must not exceed 1"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigFile, BadSetValueNamesTheFlag) {
   std::string msg = ErrorOf(kMinimal, {"orbit.altitude_km=abc"});
   EXPECT_NE(msg.find("--set orbit.altitude_km=abc: orbit.altitude_km = abc: must be a number"), std::string::npos)

@@ -50,6 +50,14 @@ TEST(ScenarioEcho, RerunningTheEchoReproducesEveryShippedScenario) {
   ExpectRerunReproduces(Config("cubesat_detumble.yaml"), {"duration_s=600"});
   ExpectRerunReproduces(Config("detumble_then_point.yaml"), {"duration_s=600"});
   ExpectRerunReproduces(Config("wheel_unloading.yaml"), {"duration_s=600"});
+  ExpectRerunReproduces(Config("cubesat_3u_disturbances.yaml"), {"duration_s=600"});
+  ExpectRerunReproduces(Config("microsat_disturbances.yaml"), {"duration_s=600"});
+  // Harris–Priester with its exponent by inclination, a facet list and a constant density.
+  ExpectRerunReproduces(Config("microsat_disturbances.yaml"), {"duration_s=300", "environment.atmosphere=harris_priester"});
+  ExpectRerunReproduces(Config("cubesat_3u_disturbances.yaml"),
+                        {"duration_s=300", "spacecraft.box=null", "environment.atmosphere=constant",
+                         "environment.density_kg_m3=1e-12",
+                         "spacecraft.surfaces=[{area_m2: 0.03, normal_B: [0, 0.6, 0.8], cp_B_m: [0, 0.1, 0], specular: 0.5}]"});
 }
 
 TEST(ScenarioEcho, RerunningTheEchoReproducesEveryOrbitTypeAndSensorErrors) {

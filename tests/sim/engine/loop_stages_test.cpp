@@ -140,7 +140,7 @@ TEST(EngineStages, DisturbanceStagesSumToTheDirectFormulas) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int built = 0;
   for (const DisturbanceEntry& d : kDisturbances) {
-    const auto stage = d.make(c, J);
+    const auto stage = d.make({c, J, {}, {}});
     if (!stage) continue;
     sum += stage->Torque_B_Nm({t.R_BI, r_I, t.B});
     ++built;
@@ -149,7 +149,7 @@ TEST(EngineStages, DisturbanceStagesSumToTheDirectFormulas) {
   const Eigen::Vector3d expected =
       GravityGradientTorque_B_Nm(J, t.R_BI * r_I) + Eigen::Vector3d(0.1, -0.2, 0.05).cross(t.B);
   EXPECT_LE((sum - expected).norm(), 1e-15 * expected.norm());
-  for (const DisturbanceEntry& d : kDisturbances) EXPECT_EQ(d.make(DisturbanceConfig{}, J), nullptr) << d.name;
+  for (const DisturbanceEntry& d : kDisturbances) EXPECT_EQ(d.make({DisturbanceConfig{}, J, {}, {}}), nullptr) << d.name;
 }
 
 TEST(EngineStages, RegistryNamesAreTheConfigurationWords) {
