@@ -8,6 +8,8 @@
 //                               (target ≤ 1.10); run with random interleaving.
 #include <benchmark/benchmark.h>
 
+#include "bench/closed_loop_timing.hpp"
+
 #include "orbits/sgp4.hpp"
 #include "orbits/tle.hpp"
 #include "sim/engine/closed_loop.hpp"
@@ -39,13 +41,7 @@ void BM_PaperManeuverOrbit(benchmark::State& state) {
     sets.push_back("orbit={type: tle, tle: ['" + kLine1 + "', '" + kLine2 + "']}");
     sets.push_back("epoch=2006-06-27T00:00:00Z");
   }
-  const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, sets);
-  for (auto _ : state) {
-    const magsim::RunSummary s = magsim::RunClosedLoop(config);
-    benchmark::DoNotOptimize(s.loops.data());
-  }
-  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(config.StepCount()) * state.iterations(),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  TimeClosedLoop(state, magsim::LoadScenarioConfig(kConfig, sets));
 }
 BENCHMARK(BM_PaperManeuverOrbit)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

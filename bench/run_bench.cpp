@@ -8,6 +8,8 @@
 //                        old logs makes the kernel free their pages inside the timed rename
 // The logging overhead is the ratio of the medians of /1 and /0.
 #include <benchmark/benchmark.h>
+
+#include "bench/closed_loop_timing.hpp"
 #include <unistd.h>
 
 #include <charconv>
@@ -53,26 +55,27 @@ BENCHMARK(BM_PaperManeuver)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecon
 //   BM_PaperManeuverDisturbed/1  every source on: gravity gradient, a residual dipole, drag on a
 //                                1.0 × 1.2 × 0.8 m box with Harris–Priester density (the Sun and the
 //                                bulge every step) and solar radiation pressure on the same box
+//   BM_PaperManeuverDisturbed/2  gravity gradient and the residual dipole only
+//   BM_PaperManeuverDisturbed/3  drag only (Harris–Priester: with the Sun)
+//   BM_PaperManeuverDisturbed/4  solar radiation pressure only (with the Sun and the shadow)
+//   BM_PaperManeuverDisturbed/5  as /1 with the exponential density (Table 8-4: no bulge, no pow)
 // The overhead is the ratio of the medians of /1 and /0 (run them interleaved:
 // --benchmark_enable_random_interleaving=true --benchmark_repetitions=N).
 void BM_PaperManeuverDisturbed(benchmark::State& state) {
-  std::vector<std::string> sets{"output.log_interval_s=0"};
-  if (state.range(0) == 1) {
-    sets.insert(sets.end(), {"disturbances.gravity_gradient=true", "disturbances.residual_dipole_Am2=[0.05, 0, 0.02]",
-                             "disturbances.aerodynamic=true", "disturbances.solar_radiation=true",
-                             "spacecraft.box={dimensions_m: [1.0, 1.2, 0.8], com_offset_B_m: [0, 0, 0.05], "
-                             "specular: 0.1, diffuse: 0.2}",
-                             "environment.atmosphere=harris_priester"});
+  const int variant = static_cast<int>(state.range(0));
+  const bool all = variant == 1 || variant == 5;
+  std::vector<std::string> sets{"output.log_interval_s=0",
+                                "spacecraft.box={dimensions_m: [1.0, 1.2, 0.8], com_offset_B_m: [0, 0, 0.05], "
+                                "specular: 0.1, diffuse: 0.2}",
+                                variant == 5 ? "environment.atmosphere=exponential" : "environment.atmosphere=harris_priester"};
+  if (all || variant == 2) {
+    sets.insert(sets.end(), {"disturbances.gravity_gradient=true", "disturbances.residual_dipole_Am2=[0.05, 0, 0.02]"});
   }
-  const magsim::ScenarioConfig config = magsim::LoadScenarioConfig(kConfig, sets);
-  for (auto _ : state) {
-    const magsim::RunSummary s = magsim::RunClosedLoop(config);
-    benchmark::DoNotOptimize(s.loops.data());
-  }
-  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(config.StepCount()) * state.iterations(),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  if (all || variant == 3) sets.emplace_back("disturbances.aerodynamic=true");
+  if (all || variant == 4) sets.emplace_back("disturbances.solar_radiation=true");
+  TimeClosedLoop(state, magsim::LoadScenarioConfig(kConfig, sets));
 }
-BENCHMARK(BM_PaperManeuverDisturbed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PaperManeuverDisturbed)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The parts of the logging overhead, each alone on one thread:
 //   BM_PaperManeuverSamplesOnly  the simulation producing its 1 Hz samples into a sink that drops them

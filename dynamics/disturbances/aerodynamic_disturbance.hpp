@@ -3,8 +3,9 @@
 /// configured atmosphere (environment/atmosphere.hpp) at the satellite, the flow relative to the
 /// co-rotating atmosphere, and Σ r_cp × F over the facets facing it (aerodynamic_torque.hpp):
 ///   F = −½ ρ |v_rel|² C_D A (n̂·v̂) v̂,   v_rel = v_I − ω⊕ ẑ × r_I.
-/// The density depends only on the position and the Sun, which every loop shares at a step: it is
-/// computed once per step (the first loop's call) and reused by the others.
+/// The density and the velocity relative to the air depend only on the orbit and the Sun, which
+/// every loop shares at a step: they are computed once per step (the first loop's call) and reused
+/// by the others, which only rotate v_rel into their body axes.
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,13 +24,15 @@ class AerodynamicDisturbance final : public Disturbance {
   Eigen::Vector3d Torque_B_Nm(const DisturbanceInputs& in) const override;
 
  private:
-  double Density_kg_m3(const DisturbanceInputs& in) const;
+  /// Refreshes the cache when `in` is another step's (time or position differ).
+  void Update(const DisturbanceInputs& in) const;
 
   std::vector<Facet> facets_;
   Atmosphere atmosphere_;
-  // The density of the last call, keyed by its time and position (the same for every loop at a step).
+  // What the last call's step shares with every loop, keyed by its time and position.
   mutable double cached_t_s_{-1.0};
   mutable Eigen::Vector3d cached_r_I_m_{Eigen::Vector3d::Zero()};
+  mutable Eigen::Vector3d cached_v_rel_I_m_s_{Eigen::Vector3d::Zero()};  ///< v_I − ω⊕ ẑ × r_I [m/s]
   mutable double cached_density_kg_m3_{0.0};
 };
 

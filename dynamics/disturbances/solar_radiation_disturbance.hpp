@@ -3,7 +3,9 @@
 /// facet the absorbed, specular and diffuse parts of srp_torque.hpp,
 ///   F = −ν P A cos θ [ (1 − ρ_s) ŝ + 2 (ρ_s cos θ + ρ_d / 3) n̂ ],   τ = r_cp × F,
 /// with P from the Sun's actual distance and ν the illuminated fraction of the step's environment
-/// (environment/shadow.hpp). Zero, and nothing computed, in the umbra (ν = 0).
+/// (environment/shadow.hpp). Zero, and nothing computed, in the umbra (ν = 0). The direction to the
+/// Sun in I and its distance are the same for every loop at a step: computed once per step (the
+/// first loop's call); the other loops only rotate ŝ into their body axes.
 #include <utility>
 #include <vector>
 
@@ -22,6 +24,12 @@ class SolarRadiationDisturbance final : public Disturbance {
 
  private:
   std::vector<Facet> facets_;
+  // What the last call's step shares with every loop, keyed by its time and positions.
+  mutable double cached_t_s_{-1.0};
+  mutable Eigen::Vector3d cached_r_I_m_{Eigen::Vector3d::Zero()};
+  mutable Eigen::Vector3d cached_r_Sun_I_m_{Eigen::Vector3d::Zero()};
+  mutable Eigen::Vector3d cached_s_I_{Eigen::Vector3d::UnitX()};  ///< unit vector satellite → Sun in I [-]
+  mutable double cached_sun_distance_m_{0.0};
 };
 
 }  // namespace magsim
