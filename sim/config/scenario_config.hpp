@@ -68,7 +68,8 @@ struct LoopConfig {                    // one entry of `loops`
 
 struct MetricsConfig {                 // section `metrics`
   double settling_band_rad{0.1 * kDegToRad};            ///< |error| band for settling time [rad]
-  double convergence_tolerance_rad{1.0 * kDegToRad};    ///< final |error| for "converged" [rad]
+  double convergence_tolerance_rad{1.0 * kDegToRad};    ///< pointing-error tolerance of settle time and "converged" [rad]
+  double max_rate_rad_s{360.0 * kDegToRad};             ///< |w_BI_B| beyond which a loop stops (rate_bound) [rad/s]
 
   template <class V>
   void Describe(V& v) {
@@ -76,7 +77,9 @@ struct MetricsConfig {                 // section `metrics`
     v(Number("settling_band_deg", settling_band_rad).Unit(units::kDegrees).In(Range{0.0, 180.0, true, false, false})
           .Doc("settling time: the last exit from this band on every axis"));
     v(Number("convergence_tolerance_deg", convergence_tolerance_rad).Unit(units::kDegrees).In(Range{0.0, 180.0, true, false, false})
-          .Doc("converged: every final error within this"));
+          .Doc("pointing tolerance: settle time, time in tolerance and converged (= settled) use it"));
+    v(Number("max_rate_deg_s", max_rate_rad_s).Unit(units::kDegreesPerSecond).In(Range::PositiveOrUnlimited())
+          .Doc("a loop whose |w_BI_B| exceeds this stops with status rate_bound (.inf: only the non-finite guard)"));
   }
 };
 

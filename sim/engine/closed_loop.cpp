@@ -7,11 +7,13 @@
 
 #include "control/attitude_command.hpp"
 #include "core/attitude.hpp"
+#include "core/constants.hpp"
 #include "dynamics/disturbances/disturbance.hpp"
 #include "dynamics/rigid_body_batch.hpp"
 #include "sim/engine/loop.hpp"
 #include "sim/engine/loop_builder.hpp"
 #include "sim/engine/loop_environment.hpp"
+#include "sim/io/general_format.hpp"
 
 namespace magsim {
 namespace {
@@ -27,14 +29,26 @@ std::vector<std::string> ModeNames(const ScenarioConfig& c) {
   return names;
 }
 
-// A loop whose numbers stop being finite stops there, before the non-finite values reach its log or
-// its metrics: what it wrote and summed so far stays finite, and its status says why it stopped.
-void StopNonFinite(Loop& L, double t_s, const std::string& what) {
+// A loop stops where its numbers stop being finite, before the non-finite values reach its log or
+// its metrics (what it wrote and summed so far stays finite), or where its rate leaves
+// metrics.max_rate_deg_s (docs/outputs.md says why that bound is physical). Its status says why,
+// stopped_at_s when, and its final values stay unmeasured (null).
+void StopLoop(Loop& L, double t_s, const char* status, const std::string& what) {
   L.alive = false;
-  L.metrics.metrics.status = "non_finite";
-  L.metrics.metrics.message = what + " became non-finite at t = " + std::to_string(t_s) +
-                              " s; the loop stopped there and its metrics cover the run up to that step";
+  LoopMetrics& M = L.metrics.metrics;
+  M.status = status;
+  M.stopped_at_s = t_s;
+  M.message = what + " at t = " + std::to_string(t_s) + " s; the loop stopped there and its metrics cover the run up to that step";
 }
+
+// A rate in a message: four significant digits say enough about a loop that is spinning away.
+std::string RateText(double deg_s) {
+  char text[32];
+  FormatGeneral(text, deg_s, 4)[0] = '\0';
+  return text;
+}
+
+void StopNonFinite(Loop& L, double t_s, const std::string& what) { StopLoop(L, t_s, "non_finite", what + " became non-finite"); }
 
 constexpr const char* kNonFiniteOutputs = "the commanded torque or the actuator outputs";
 
@@ -55,7 +69,8 @@ class Simulation {
         bodies_(plant_),
         steps_(c.StepCount()),
         control_ratio_(c.StepsPerControlSample()),
-        log_ratio_(sink ? c.StepsPerLogSample() : 0) {
+        log_ratio_(sink ? c.StepsPerLogSample() : 0),
+        max_rate_squared_(c.metrics.max_rate_rad_s * c.metrics.max_rate_rad_s) {
     LogLayout layout;
     columns_ = DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
     row_.assign(layout.width(), 0.0);
@@ -105,6 +120,12 @@ class Simulation {
         StopNonFinite(L, t + c_.step_s, "the state");  // L.body keeps the last finite state
         continue;
       }
+      if (next.w_BI_B_rad_s.squaredNorm() > max_rate_squared_) {  // L.body keeps the last state within the bound
+        StopLoop(L, t + c_.step_s, "rate_bound",
+                 "|w_BI_B| = " + RateText(next.w_BI_B_rad_s.norm() * kRadToDeg) +
+                     " deg/s left metrics.max_rate_deg_s = " + FormatDouble(c_.metrics.max_rate_rad_s * kRadToDeg));
+        continue;
+      }
       L.body = next;
     }
   }
@@ -142,7 +163,7 @@ class Simulation {
     const EulerAngles321 angles = Euler321From_R_BO(R_BO);
     const Eigen::Vector3d attitude(angles.roll_rad, angles.pitch_rad, angles.yaw_rad);
     const Eigen::Vector3d B_true_B = R_BI * environment_.B_true_I_T();
-    const Eigen::Vector3d error = L.metrics.ObserveAttitude(t, command, attitude);
+    const Eigen::Vector3d error = L.metrics.ObserveAttitude(t, command, attitude, L.body.wheel_momentum_Nms);
 
     if (last) {  // the final instant: its state and error, nothing applied after it
       L.metrics.RecordFinal(attitude, error);
@@ -167,7 +188,7 @@ class Simulation {
     Eigen::Vector3d T_ext_B = out.T_mag_B_Nm;
     const DisturbanceInputs disturbance_inputs{R_BI, sample.r_I_m, B_true_B};
     for (const auto& d : disturbances_) T_ext_B += d->Torque_B_Nm(disturbance_inputs);
-    if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, out, L.allocation.near_singular, c_.step_s)) {
+    if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, L.allocation.m_B_Am2, out, L.allocation.near_singular, c_.step_s, L.mode())) {
       StopNonFinite(L, t, FiniteCommandAndOutputs(L.law_output, out) ? "an effort integral" : kNonFiniteOutputs);
       return;
     }
@@ -197,6 +218,7 @@ class Simulation {
   long long steps_;
   long long control_ratio_;
   long long log_ratio_;
+  double max_rate_squared_;            ///< metrics.max_rate_deg_s squared [rad²/s²] (inf: no bound)
   double bdot_gain_{std::nan("")};
 };
 

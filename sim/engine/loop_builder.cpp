@@ -96,6 +96,11 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
   const long long control_ratio = c.StepsPerControlSample();
   Loop L;
   L.metrics = MetricsRecorder(c.metrics.settling_band_rad, c.metrics.convergence_tolerance_rad);
+  if (!c.flight.modes.empty()) {
+    std::vector<std::string> mode_names;
+    for (const ModeSpec& m : c.flight.modes) mode_names.push_back(m.name);
+    L.metrics.TrackModes(mode_names);
+  }
   L.metrics.metrics.name = lc.name;
   L.sensors = std::make_unique<SensorSuite>(c.sensors, c.seed);
   for (const EstimatorEntry& e : kEstimators) {

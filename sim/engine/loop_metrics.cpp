@@ -12,14 +12,36 @@ void MetricsRecorder::RecordFinal(const Eigen::Vector3d& attitude, const Eigen::
   metrics.final_error_rad = {error.x(), error.y(), error.z()};
 }
 
+void MetricsRecorder::TrackModes(const std::vector<std::string>& mode_names) {
+  metrics.mode_efforts.clear();
+  for (const std::string& name : mode_names) metrics.mode_efforts.push_back(ModeEffort{name});
+}
+
 void MetricsRecorder::Finish(double h_w, double end_time_s, double dt, bool alive) {
   LoopMetrics& M = metrics;
   M.final_wheel_momentum_Nms = h_w;
   M.settling_time_s = !ever_unsettled_ ? 0.0 : last_unsettled_time_s_ >= end_time_s ? std::nan("") : last_unsettled_time_s_ + dt;
-  double worst = 0.0;
-  for (double e : M.final_error_rad) worst = std::max(worst, std::fabs(e));
-  M.converged = alive && worst <= convergence_tolerance_rad_;
-  if (!alive) M.settling_time_s = std::nan("");
+  M.rod_saturated_time_s = static_cast<double>(M.rod_saturated_steps) * dt;
+  M.wheel_saturated_time_s = static_cast<double>(M.wheel_saturated_steps) * dt;
+  M.peak_dipole_applied_Am2 = M.max_dipole_Am2;
+  // The last observed step was the final instant (the same error as final_error_rad): within the
+  // tolerance there ⇔ a run of steps within it reaches the end ⇔ settled.
+  if (alive && inside_) {
+    M.settle_time_s = streak_start_s_;
+    M.max_error_after_settle_rad = streak_max_rad_;
+    M.rms_error_after_settle_rad = std::sqrt(streak_sum_sq_rad2_ / static_cast<double>(streak_steps_));
+  }
+  if (alive && entered_) {
+    M.time_in_tolerance_fraction = static_cast<double>(inside_since_entry_) / static_cast<double>(steps_since_entry_);
+  }
+  M.converged = alive && inside_;
+  if (!alive) {  // it never reached the end: nothing final was measured
+    const double nan = std::nan("");
+    M.settling_time_s = nan;
+    M.final_attitude_rad = {nan, nan, nan};
+    M.final_error_rad = {nan, nan, nan};
+    M.final_wheel_momentum_Nms = nan;
+  }
 }
 
 }  // namespace magsim

@@ -24,6 +24,7 @@ struct CampaignInfo {
   long long runs{0};
   std::uint64_t seed{0};
   std::vector<std::string> group_columns;
+  std::string penalty_reference;  ///< the base scenario's penalty.reference (empty: not recorded)
 };
 CampaignInfo InfoOf(const CampaignSpec& spec);
 

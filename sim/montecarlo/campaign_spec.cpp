@@ -393,6 +393,16 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   }
   for (const auto& loop : base_config.loops) spec.loop_names.push_back(loop.name);
   spec.has_modes = !base_config.flight.modes.empty();
+  for (const auto& m : base_config.flight.modes) spec.mode_names.push_back(m.name);
+  spec.penalty_reference = base_config.penalty_reference;
+  for (const auto& loop : base_config.loops) {
+    if (loop.ideal()) {
+      if (spec.ideal_loop.empty()) spec.ideal_loop = loop.name;
+      continue;
+    }
+    spec.allocation_loops.push_back(loop.name);
+    if (loop.name != spec.penalty_reference) spec.compared_loops.push_back(loop.name);
+  }
   for (std::size_t i = 0; i < spec.dispersions.size(); ++i) {
     for (const auto& probe : probes[i]) {
       const std::vector<std::string> sets = sets_with(i, probe);

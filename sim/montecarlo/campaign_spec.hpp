@@ -47,6 +47,11 @@ struct CampaignSpec {
   std::vector<Dispersion> dispersions;
   std::vector<std::string> loop_names;   ///< loops of the base scenario, in order (CSV columns)
   bool has_modes{false};                 ///< the base scenario has `modes:` (adds <loop>_detumble_time_s columns)
+  std::vector<std::string> mode_names;   ///< its modes, in order (per-mode effort columns)
+  std::string penalty_reference;         ///< its penalty.reference
+  std::vector<std::string> compared_loops;  ///< its allocation loops other than the reference, in order
+  std::vector<std::string> allocation_loops;  ///< all its allocation loops, in order
+  std::string ideal_loop;                ///< its first ideal loop; empty when none
   std::string fingerprint;               ///< hex hash of everything that determines the rows
 
   /// Cells of the full-factorial grid (product of the grid sizes; 1 without grids). The product is

@@ -29,6 +29,24 @@ std::vector<double> Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}
 
 }  // namespace
 
+std::array<double, kSettleCsvColumns.size()> SettleValues(const LoopMetrics& L) {
+  return {L.stopped_at_s,
+          L.settle_time_s,
+          L.time_in_tolerance_fraction,
+          L.max_error_after_settle_rad * kRadToDeg,
+          L.rms_error_after_settle_rad * kRadToDeg,
+          L.peak_dipole_commanded_Am2,
+          L.peak_dipole_applied_Am2,
+          L.rod_saturated_time_s,
+          L.peak_wheel_momentum_Nms,
+          L.wheel_saturated_time_s};
+}
+
+std::array<double, kModeEffortCsvColumns.size()> ModeEffortValues(const ModeEffort& e) {
+  return {e.active_time_s,      e.effort_applied_Nms.x(), e.effort_applied_Nms.y(), e.effort_applied_Nms.z(),
+          e.dipole_effort_Am2s, e.dipole_energy_A2m4s,    e.wheel_effort_Nms};
+}
+
 std::string LoopCsvHeaderPrefix() {
   LogLayout layout;
   DeclareLoopColumns(layout, false, {});
@@ -108,7 +126,30 @@ Penalties ComputePenalty(const RunSummary& s, const std::string& loop, const std
   return p;
 }
 
-Penalties ComputePenalties(const RunSummary& s) { return ComputePenalty(s, "dipole", "igrf"); }
+std::pair<std::string, Penalties> HeadlinePenalty(const RunSummary& s, const std::string& reference) {
+  auto all = ComputeLoopPenalties(s, reference);
+  if (!all.empty()) return all.front();
+  Penalties none;
+  none.note = "no allocation loop other than the reference " + reference;
+  return {"", none};
+}
+
+std::string IdealLoopName(const RunSummary& s) {
+  for (const LoopMetrics& L : s.loops) {
+    if (L.field_source.empty()) return L.name;
+  }
+  return "";
+}
+
+std::vector<std::pair<std::string, Penalties>> ComputeIdealPenalties(const RunSummary& s) {
+  std::vector<std::pair<std::string, Penalties>> out;
+  const std::string ideal = IdealLoopName(s);
+  if (ideal.empty()) return out;
+  for (const LoopMetrics& L : s.loops) {
+    if (!L.field_source.empty()) out.emplace_back(L.name, ComputePenalty(s, L.name, ideal));
+  }
+  return out;
+}
 
 std::vector<std::pair<std::string, Penalties>> ComputeLoopPenalties(const RunSummary& s, const std::string& reference) {
   std::vector<std::pair<std::string, Penalties>> out;
@@ -182,6 +223,13 @@ void WriteScenarioJson(JsonWriter& j, const ScenarioConfig& c, const std::string
 
 namespace {
 
+// The figures of the pointing tolerance, the peaks and the saturation times (docs/outputs.md), and
+// when the loop stopped (null: it ran to the end).
+void WriteSettleJson(JsonWriter& j, const LoopMetrics& L) {
+  const auto values = SettleValues(L);
+  for (std::size_t i = 0; i < values.size(); ++i) j.Number(kSettleCsvColumns[i], values[i]);
+}
+
 // The members of one penalty object: a note when it was not computed, then the five penalties.
 void WritePenaltyMembers(JsonWriter& j, const Penalties& p) {
   if (!p.available) j.String("note", p.note);
@@ -222,6 +270,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
     j.Integer("rod_saturated_steps", L.rod_saturated_steps);
     j.Integer("wheel_saturated_steps", L.wheel_saturated_steps);
     j.Integer("near_singular_steps", L.near_singular_steps);
+    WriteSettleJson(j, L);
     if (!c.flight.modes.empty()) {
       j.BeginArray("modes");
       for (const ModeInterval& m : L.modes) {
@@ -233,13 +282,26 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
       }
       j.EndArray();
       j.Number("detumble_time_s", L.detumble_time_s);  // null: the first bdot mode never ended (or none)
+      j.BeginArray("mode_efforts");
+      for (const ModeEffort& e : L.mode_efforts) {
+        j.BeginObject();
+        j.String("mode", e.mode);
+        j.Number("active_time_s", e.active_time_s);
+        j.Numbers("effort_applied_Nms", Vec(e.effort_applied_Nms));
+        j.Number("dipole_effort_Am2s", e.dipole_effort_Am2s);
+        j.Number("dipole_energy_A2m4s", e.dipole_energy_A2m4s);
+        j.Number("wheel_effort_Nms", e.wheel_effort_Nms);
+        j.EndObject();
+      }
+      j.EndArray();
     }
     j.EndObject();
   }
   j.EndArray();
-  const Penalties p = ComputePenalties(s);
+  const auto [headline, p] = HeadlinePenalty(s, c.penalty_reference);
   j.BeginObject("penalty_percent");
-  j.String("definition", "100 (E_dipole - E_igrf) / E_igrf of the applied effort integrals");
+  j.String("definition", "100 (E_" + (headline.empty() ? std::string("loop") : headline) + " - E_" + c.penalty_reference + ") / E_" +
+                             c.penalty_reference + " of the applied effort integrals");
   WritePenaltyMembers(j, p);
   j.EndObject();
   j.BeginObject("penalties");
@@ -254,6 +316,22 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   }
   j.EndArray();
   j.EndObject();
+  const std::string ideal = IdealLoopName(s);
+  if (!ideal.empty()) {
+    j.BeginObject("penalties_vs_ideal");
+    j.String("ideal", ideal);
+    j.String("definition", "per allocation loop: 100 (E_loop - E_ideal) / E_ideal of the applied effort integrals "
+                           "(the ideal loop has no rods: its dipole penalties are null)");
+    j.BeginArray("loops");
+    for (const auto& [name, lp] : ComputeIdealPenalties(s)) {
+      j.BeginObject();
+      j.String("name", name);
+      WritePenaltyMembers(j, lp);
+      j.EndObject();
+    }
+    j.EndArray();
+    j.EndObject();
+  }
   WriteScenarioJson(j, c, s.truth_label, s.truth_model_file, s.bdot_gain_resolved);
   j.EndObject();
   j.End();
@@ -263,15 +341,27 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
   out << "loop,status,converged,final_roll_deg,final_pitch_deg,final_yaw_deg,settling_time_s,"
          "effort_cmd_x_Nms,effort_cmd_y_Nms,effort_cmd_z_Nms,effort_x_Nms,effort_y_Nms,effort_z_Nms,"
          "dipole_effort_Am2s,dipole_energy_A2m4s,wheel_effort_Nms,max_dipole_Am2,rod_saturated_steps,"
-         "wheel_saturated_steps,near_singular_steps\n";
+         "wheel_saturated_steps,near_singular_steps";
+  for (const char* column : kSettleCsvColumns) out << ',' << column;
+  // With modes, each mode's effort integrals (every loop flies the same mode list).
+  const std::vector<ModeEffort> no_modes;
+  const std::vector<ModeEffort>& modes = s.loops.empty() ? no_modes : s.loops.front().mode_efforts;
+  for (const ModeEffort& e : modes) {
+    for (const char* column : kModeEffortCsvColumns) out << ',' << e.mode << '_' << column;
+  }
+  out << '\n';
   for (const LoopMetrics& L : s.loops) {
     std::vector<CsvCell> row = {L.name, L.status, L.converged ? "true" : "false"};
-    for (double v : Degrees(L.final_attitude_rad)) row.emplace_back(v);
+    for (double v : Degrees(L.final_attitude_rad)) row.emplace_back(v);  // empty for a stopped loop
     row.emplace_back(L.settling_time_s);  // empty when it never settled
     for (double v : Vec(L.effort_commanded_Nms)) row.emplace_back(v);
     for (double v : Vec(L.effort_applied_Nms)) row.emplace_back(v);
     for (double v : {L.dipole_effort_Am2s, L.dipole_energy_A2m4s, L.wheel_effort_Nms, L.max_dipole_Am2}) row.emplace_back(v);
     for (long long n : {L.rod_saturated_steps, L.wheel_saturated_steps, L.near_singular_steps}) row.emplace_back(n);
+    for (double v : SettleValues(L)) row.emplace_back(v);
+    for (const ModeEffort& e : L.mode_efforts) {
+      for (double v : ModeEffortValues(e)) row.emplace_back(v);
+    }
     out << CsvLine(row);
   }
 }

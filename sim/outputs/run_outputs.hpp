@@ -45,19 +45,40 @@ class LoopCsvWriter {
   std::size_t used_{0};
 };
 
-/// The penalties of the `dipole` loop against the `igrf` loop; NaN (and a note saying why) when
-/// either loop is missing or did not finish with status ok.
+/// The penalties of one loop against another, 100 (E_loop − E_other)/E_other per effort metric; NaN
+/// (and a note saying why) when either loop is missing or did not finish with status ok.
 struct Penalties {
   double roll{std::nan("")}, yaw{std::nan("")}, roll_yaw{std::nan("")};
   double dipole_effort{std::nan("")}, dipole_energy{std::nan("")};
   bool available{false};
   std::string note;
 };
-Penalties ComputePenalties(const RunSummary& summary);
-/// The penalties of loop `loop` against loop `reference` (the same rules).
+/// The penalties of loop `loop` against loop `reference`.
 Penalties ComputePenalty(const RunSummary& summary, const std::string& loop, const std::string& reference);
 /// Every allocation loop other than `reference` against it, in the loops' order (penalty.reference).
 std::vector<std::pair<std::string, Penalties>> ComputeLoopPenalties(const RunSummary& summary, const std::string& reference);
+/// The first of ComputeLoopPenalties (the headline penalty: summary.json's `penalty_percent`, the MC
+/// columns penalty_*_pct), with its loop's name; an unavailable penalty with a note when there is none.
+std::pair<std::string, Penalties> HeadlinePenalty(const RunSummary& summary, const std::string& reference);
+/// The first loop with actuation ideal; empty when there is none.
+std::string IdealLoopName(const RunSummary& summary);
+/// Every allocation loop (the reference too) against the ideal loop; empty without one. Its
+/// "penalties" are the cost of flying rods and a wheel instead of the ideal torque.
+std::vector<std::pair<std::string, Penalties>> ComputeIdealPenalties(const RunSummary& summary);
+
+/// A loop's pointing-tolerance, peak and saturation figures (docs/outputs.md) as summary.json,
+/// summary.csv and the Monte Carlo runs.csv name them; NaN where a figure does not exist (null/blank).
+inline constexpr std::array<const char*, 10> kSettleCsvColumns = {
+    "stopped_at_s",          "settle_time_s",        "time_in_tolerance_fraction", "max_error_after_settle_deg",
+    "rms_error_after_settle_deg", "peak_dipole_commanded_Am2", "peak_dipole_applied_Am2", "rod_saturated_time_s",
+    "peak_wheel_momentum_Nms", "wheel_saturated_time_s"};
+std::array<double, kSettleCsvColumns.size()> SettleValues(const LoopMetrics& loop);
+
+/// One mode's effort integrals, each column prefixed by "<mode>_" in the CSV files.
+inline constexpr std::array<const char*, 7> kModeEffortCsvColumns = {
+    "active_time_s", "effort_x_Nms", "effort_y_Nms", "effort_z_Nms", "dipole_effort_Am2s", "dipole_energy_A2m4s",
+    "wheel_effort_Nms"};
+std::array<double, kModeEffortCsvColumns.size()> ModeEffortValues(const ModeEffort& effort);
 
 void WriteSummaryJson(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);
 /// `magsim run --check`: the loops' models and the resolved configuration, as summary.json would

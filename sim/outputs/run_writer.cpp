@@ -37,6 +37,82 @@ std::vector<std::string> CarriedLoopLogs(const std::string& directory, const std
   return logs;
 }
 
+// An angle [rad] in degrees, `width` wide with its degree sign; "-" when it was not measured (a stopped loop).
+std::string Angle(double rad, int width) {
+  char text[48];
+  if (std::isfinite(rad)) {
+    std::snprintf(text, sizeof text, "%*.3f°", width, rad * kRadToDeg);
+  } else {
+    std::snprintf(text, sizeof text, "%*s", width + 1, "-");
+  }
+  return text;
+}
+
+// "%.*g" of a value, "-" where it does not exist (NaN).
+std::string Maybe(double value, int digits = 5) {
+  if (!std::isfinite(value)) return "-";
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
+}
+
+// The figures of the pointing tolerance, the peaks and the saturation times, one line per loop,
+// and for every stopped loop when and why.
+void PrintSettleTable(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
+  char line[320];
+  std::snprintf(line, sizeof line, "\npointing within %g°: %-10s %10s %10s %11s %11s %19s %11s %11s %11s\n",
+                c.metrics.convergence_tolerance_rad * kRadToDeg, "", "settle [s]", "in tol [%]", "max after°",
+                "rms after°", "peak m cmd/app A·m²", "peak h N·m·s", "rod sat [s]", "whl sat [s]");
+  out << line;
+  for (const LoopMetrics& L : s.loops) {
+    const std::string peaks = Maybe(L.peak_dipole_commanded_Am2, 4) + "/" + Maybe(L.peak_dipole_applied_Am2, 4);
+    std::snprintf(line, sizeof line, "%-10s %20s %10s %10s %11s %11s %19s %11s %11s %11s\n", L.name.c_str(), "",
+                  Maybe(L.settle_time_s, 6).c_str(), Maybe(100.0 * L.time_in_tolerance_fraction, 4).c_str(),
+                  Maybe(L.max_error_after_settle_rad * kRadToDeg, 3).c_str(),
+                  Maybe(L.rms_error_after_settle_rad * kRadToDeg, 3).c_str(), peaks.c_str(),
+                  Maybe(L.peak_wheel_momentum_Nms, 4).c_str(), Maybe(L.rod_saturated_time_s, 6).c_str(),
+                  Maybe(L.wheel_saturated_time_s, 6).c_str());
+    out << line;
+  }
+  for (const LoopMetrics& L : s.loops) {
+    if (std::isfinite(L.stopped_at_s)) {
+      out << L.name << " stopped at t = " << FormatDouble(L.stopped_at_s) << " s (" << L.status << "): " << L.message
+          << "; its final values are not measured\n";
+    }
+  }
+}
+
+// With modes: each loop's applied effort per mode.
+void PrintModeEfforts(const RunSummary& s, std::ostream& out) {
+  char line[256];
+  for (const LoopMetrics& L : s.loops) {
+    for (const ModeEffort& e : L.mode_efforts) {
+      std::snprintf(line, sizeof line, "%s %-10s %-10s %9.6g s: effort [N·m·s] %.5g %.5g %.5g, dipole %.5g A·m²s, wheel %.5g N·m·s\n",
+                    &L == &s.loops.front() && &e == &L.mode_efforts.front() ? "\neffort by mode" : "              ",
+                    L.name.c_str(), e.mode.c_str(), e.active_time_s, e.effort_applied_Nms.x(), e.effort_applied_Nms.y(),
+                    e.effort_applied_Nms.z(), e.dipole_effort_Am2s, e.wheel_effort_Nms);
+      out << line;
+    }
+  }
+}
+
+void PrintPenaltyLine(const char* lead, const std::string& what, const std::string& against, const Penalties& p,
+                      std::ostream& out) {
+  if (!p.available) {
+    out << lead << what << " vs " << against << ": " << p.note << '\n';
+    return;
+  }
+  const auto pct = [](double v) {  // undefined (a reference effort of 0, e.g. the ideal loop's dipole): n/a
+    if (!std::isfinite(v)) return std::string("n/a");
+    char text[48];
+    std::snprintf(text, sizeof text, "%+.1f %%", v);
+    return std::string(text);
+  };
+  out << lead << what << " vs " << against << " (applied effort): roll " << pct(p.roll) << ", yaw " << pct(p.yaw)
+      << ", roll+yaw " << pct(p.roll_yaw) << "; dipole effort " << pct(p.dipole_effort) << ", dipole energy "
+      << pct(p.dipole_energy) << '\n';
+}
+
 }  // namespace
 
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs,
@@ -121,12 +197,13 @@ void PrintEffortTable(const ScenarioConfig& c, const RunSummary& s, std::ostream
   for (const LoopMetrics& L : s.loops) {
     char sat[32];
     std::snprintf(sat, sizeof sat, "%lld/%lld", L.rod_saturated_steps, L.near_singular_steps);
-    std::snprintf(line, sizeof line, "%-10s %12.5g %12.5g %12.5g %13.5g %10.3f° %8.3f° %9s %10s\n", L.name.c_str(),
+    std::snprintf(line, sizeof line, "%-10s %12.5g %12.5g %12.5g %13.5g %s %s %9s %10s\n", L.name.c_str(),
                   L.effort_applied_Nms.x(), L.effort_applied_Nms.y(), L.effort_applied_Nms.z(), L.dipole_effort_Am2s,
-                  L.final_attitude_rad[0] * kRadToDeg, L.final_attitude_rad[2] * kRadToDeg,
+                  Angle(L.final_attitude_rad[0], 10).c_str(), Angle(L.final_attitude_rad[2], 8).c_str(),
                   L.status != "ok" ? L.status.c_str() : L.converged ? "yes" : "NO", sat);
     out << line;
   }
+  PrintSettleTable(c, s, out);
   if (std::isfinite(s.bdot_gain_resolved) && c.flight.bdot) {
     const BdotConfig& b = *c.flight.bdot;
     std::snprintf(line, sizeof line, "\nB-dot %s gain k = %.6g %s%s\n", std::string(NameOf(b.variant, kBdotVariantNames)).c_str(),
@@ -143,16 +220,18 @@ void PrintEffortTable(const ScenarioConfig& c, const RunSummary& s, std::ostream
       }
       out << (&L == &s.loops.front() ? "\nmodes " : "      ") << text << '\n';
     }
+    PrintModeEfforts(s, out);
   }
-  const Penalties p = ComputePenalties(s);
-  if (p.available) {
-    std::snprintf(line, sizeof line,
-                  "\npenalty of the dipole model vs igrf (applied effort): roll %+.1f %%, yaw %+.1f %%, "
-                  "roll+yaw %+.1f %%; dipole effort %+.1f %%, dipole energy %+.1f %%\n",
-                  p.roll, p.yaw, p.roll_yaw, p.dipole_effort, p.dipole_energy);
-    out << line;
-  } else {
-    out << "\npenalty of the dipole model vs igrf: " << p.note << '\n';
+  const auto loop_penalties = ComputeLoopPenalties(s, c.penalty_reference);
+  if (loop_penalties.empty()) out << "\npenalty vs " << c.penalty_reference << ": no allocation loop other than the reference\n";
+  bool first = true;
+  for (const auto& [name, p] : loop_penalties) {
+    PrintPenaltyLine(first ? "\npenalty of the " : "penalty of the ", name + " model", c.penalty_reference, p, out);
+    first = false;
+  }
+  const std::string ideal = IdealLoopName(s);
+  for (const auto& [name, p] : ComputeIdealPenalties(s)) {
+    PrintPenaltyLine("penalty of the ", name + " loop", ideal, p, out);
   }
 }
 

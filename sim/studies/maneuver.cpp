@@ -47,7 +47,7 @@ void RunManeuver(StudyRun& run) {
       ++sample;
     }
   });
-  const Penalties p = ComputePenalties(summary);
+  const Penalties p = HeadlinePenalty(summary, config.penalty_reference).second;
   run.results.String("scenario", scenario_path);
   run.results.Number("duration_s", config.duration_s);
   run.results.Number("step_s", config.step_s);

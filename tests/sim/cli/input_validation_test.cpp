@@ -294,7 +294,7 @@ TEST(FiniteOutputs, NonFiniteOrHugeScenarioNumbersAreRefusedAtTheKey) {
   }
 }
 
-// A loop driven to divergence by the largest allowed gains stops with status non_finite: its log
+// A loop driven to divergence by the largest allowed gains, with the rate bound off, stops with status non_finite: its log
 // and the summaries hold only finite numbers (the ideal loop's Bmodel columns are documented nan:
 // it has no model).
 TEST(FiniteOutputs, ADivergingLoopStopsBeforeWritingAnyNonFiniteNumber) {
@@ -306,7 +306,8 @@ TEST(FiniteOutputs, ADivergingLoopStopsBeforeWritingAnyNonFiniteNumber) {
             ".D_s=1e6 --set controller." + axis + ".N_rad_s=1e6";
   }
   const CommandResult r = RunMagsim("run " + ShellQuote(kPaperConfig) + " --quiet --set duration_s=200 --set " +
-                                        "output.log_interval_s=0.5" + sets + " --output " + ShellQuote(out),
+                                        "output.log_interval_s=0.5 --set metrics.max_rate_deg_s=.inf" + sets +
+                                        " --output " + ShellQuote(out),
                                     dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string summary = magsim_test::ReadText(out + "/summary.json");

@@ -87,6 +87,13 @@ TEST_F(ConfigFile, NegativeGainIsRejectedWithItsPath) {
   EXPECT_NE(msg.find("controller.roll.P = -1: must be within [0, 1e6] N·m/rad"), std::string::npos) << msg;
 }
 
+// The metrics section: a rate bound that is not positive names file:line:col, the key and its range.
+TEST_F(ConfigFile, NonPositiveRateBoundIsRejectedWithItsPath) {
+  const std::string msg = ErrorOf(kMinimal + "metrics:\n  max_rate_deg_s: 0\n");
+  EXPECT_NE(msg.find(path_ + ":18:19: metrics.max_rate_deg_s = 0: must be"), std::string::npos) << msg;
+  EXPECT_EQ(ErrorOf(kMinimal + "metrics:\n  max_rate_deg_s: .inf\n"), "");  // .inf: no bound
+}
+
 TEST_F(ConfigFile, MissingRequiredKey) {
   const std::string msg = ErrorOf(Replace(kMinimal, "duration_s: 100\n", ""));
   EXPECT_NE(msg.find("duration_s = (empty): is required"), std::string::npos) << msg;

@@ -12,6 +12,7 @@
 #include "environment/shadow.hpp"
 #include "environment/sun.hpp"
 #include "tests/support/loop_samples.hpp"
+#include "sim/io/general_format.hpp"
 #include "sim/outputs/run_writer.hpp"
 #include "sim/outputs/run_outputs.hpp"
 #include "sim/config/scenario_config.hpp"
@@ -55,7 +56,7 @@ TEST(ClosedLoop, IdenticalModelsGiveExactlyZeroPenalty) {
   c.field.truth = c.loops[1].model;  // truth = IGRF12 dipole
   c.loops[2].model = c.loops[1].model;
   const RunSummary s = RunClosedLoop(c);
-  const Penalties p = ComputePenalties(s);
+  const Penalties p = ComputePenalty(s, "dipole", "igrf");  // this test's own loops
   EXPECT_EQ(p.roll, 0.0);
   EXPECT_EQ(p.yaw, 0.0);
   EXPECT_EQ(p.dipole_energy, 0.0);
@@ -86,6 +87,66 @@ TEST(ClosedLoop, EffortIntegralsMatchTheLoggedTorques) {
   for (std::size_t i = 0; i < c.loops.size(); ++i) {
     EXPECT_NEAR((applied[i] - s.loops[i].effort_applied_Nms).norm(), 0.0, 1e-12 * applied[i].norm()) << i;
     EXPECT_NEAR(dipole[i], s.loops[i].dipole_effort_Am2s, 1e-12 * std::max(1.0, dipole[i])) << i;
+  }
+}
+
+// A loop that blows up (the paper maneuver at RAAN 30°: the dipole loop diverges; at 61de9d7 it
+// went non_finite at t = 420 s with its rate near 1e13 °/s) stops as soon as its rate leaves
+// metrics.max_rate_deg_s: status rate_bound, stopped_at_s, its final values null in summary.json and
+// blank in summary.csv. Invariant: the loops are independent, so the other loops' results equal, bit
+// for bit, those of a run without the failing loop.
+TEST(ClosedLoop, ABlownUpLoopStopsAtTheRateBoundAndReportsNothingFinal) {
+  const ScenarioConfig c = LoadScenarioConfig(kPaperConfig, {"orbit.raan_deg=30", "output.log_interval_s=0"});
+  const RunSummary s = RunClosedLoop(c);
+  ASSERT_EQ(s.loops.size(), 3u);
+  const LoopMetrics& dipole = s.loops[1];
+  EXPECT_EQ(dipole.status, "rate_bound");
+  EXPECT_GT(dipole.stopped_at_s, 0.0);
+  EXPECT_LE(dipole.stopped_at_s, 420.0);
+  EXPECT_FALSE(dipole.converged);
+  for (double v : dipole.final_attitude_rad) EXPECT_TRUE(std::isnan(v));
+  EXPECT_TRUE(std::isnan(dipole.settle_time_s));
+  EXPECT_EQ(s.loops[0].status, "ok");
+  EXPECT_EQ(s.loops[2].status, "ok");
+
+  ScenarioConfig without = c;
+  without.loops.erase(without.loops.begin() + 1);
+  const RunSummary w = RunClosedLoop(without);
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };  // NaN: both absent
+  for (const auto& [with_index, without_index] : {std::pair<std::size_t, std::size_t>{0, 0}, {2, 1}}) {
+    const LoopMetrics& a = s.loops[with_index];
+    const LoopMetrics& b = w.loops[without_index];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.final_attitude_rad, b.final_attitude_rad) << a.name;
+    EXPECT_EQ(a.effort_applied_Nms, b.effort_applied_Nms) << a.name;
+    EXPECT_EQ(a.dipole_energy_A2m4s, b.dipole_energy_A2m4s) << a.name;
+    EXPECT_TRUE(same(a.settle_time_s, b.settle_time_s)) << a.name;
+    EXPECT_TRUE(same(a.time_in_tolerance_fraction, b.time_in_tolerance_fraction)) << a.name;
+    EXPECT_TRUE(same(a.rms_error_after_settle_rad, b.rms_error_after_settle_rad)) << a.name;
+    EXPECT_EQ(a.peak_dipole_commanded_Am2, b.peak_dipole_commanded_Am2) << a.name;
+    EXPECT_EQ(a.converged, b.converged) << a.name;
+  }
+
+  std::ostringstream json, csv;
+  WriteSummaryJson(c, s, json);
+  WriteSummaryCsv(s, csv);
+  const std::string j = json.str();
+  const auto dipole_at = j.find("\"name\": \"dipole\"");
+  ASSERT_NE(dipole_at, std::string::npos);
+  const std::string dipole_json = j.substr(dipole_at, j.find("\"name\": \"igrf\"") - dipole_at);
+  for (const std::string& key : std::vector<std::string>{"\"final_attitude_deg\": [null, null, null]", "\"final_error_deg\": [null, null, null]",
+                                "\"final_wheel_momentum_Nms\": null", "\"settle_time_s\": null", "\"status\": \"rate_bound\"",
+                                "\"stopped_at_s\": " + FormatDouble(dipole.stopped_at_s)}) {
+    EXPECT_NE(dipole_json.find(key), std::string::npos) << key << "\n" << dipole_json;
+  }
+  std::istringstream lines(csv.str());
+  std::string header, line;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("loop,status,converged,final_roll_deg,final_pitch_deg,final_yaw_deg,", 0), 0u) << header;
+  while (std::getline(lines, line)) {
+    if (line.rfind("dipole,", 0) == 0) {
+      EXPECT_EQ(line.rfind("dipole,rate_bound,false,,,,,", 0), 0u) << line;  // final roll, pitch, yaw, settling blank
+    }
   }
 }
 

@@ -429,3 +429,74 @@ TEST(MonteCarloTle, EditingTheTleFileChangesTheFingerprint) {
 
 }  // namespace
 }  // namespace magsim::mc
+
+namespace magsim::mc {
+namespace {
+
+// Loop names are data: a campaign whose three model loops are called deg1, deg3 and full (the
+// reference) gets, for each of deg1 and deg3, penalty columns and statistics, and per loop its
+// convergence and settle statistics. Truth: each run's penalty cells equal the penalties computed
+// from a direct run of the same scenario (RunClosedLoop; 100 (E_loop − E_full)/E_full of its
+// applied efforts), and the summary's counts are the rows' own.
+TEST_F(MonteCarlo, LoopsWithUserNamesGetPenaltiesAndStatistics) {
+  const fs::path p = dir_ / "mc_names.yaml";
+  std::ofstream(p) << "base: " << kPaperConfig << "\nruns: 3\nseed: 5\n"
+                   << "set:\n  - duration_s=300\n  - output.log_interval_s=0\n  - penalty.reference=full\n"
+                   << "  - \"loops=[{name: deg1, actuation: allocation, model: {model: IGRF12, kind: degree, degree: 1}}, "
+                      "{name: deg3, actuation: allocation, model: {model: IGRF12, kind: degree, degree: 3}}, "
+                      "{name: full, actuation: allocation, model: {model: IGRF12, kind: reference}}]\"\n"
+                   << "dispersions:\n  - {key: spacecraft.inertia_scale, uniform: {min: 0.95, max: 1.05}}\n";
+  const CampaignSpec spec = LoadCampaignSpec(p.string());
+  RunCampaign(spec, Options("run"));
+  std::ifstream in(dir_ / "run" / "runs.csv");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = SplitCsvLine(line);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(at, header.end()) << name;
+    return static_cast<std::size_t>(at - header.begin());
+  };
+  for (const char* loop : {"deg1", "deg3", "full"}) {
+    for (const char* c : {"_settle_time_s", "_time_in_tolerance_fraction", "_peak_dipole_commanded_Am2", "_stopped_at_s"}) {
+      column(loop + std::string(c));
+    }
+  }
+  EXPECT_EQ(std::find(header.begin(), header.end(), "full_penalty_roll_pct"), header.end());  // the reference itself
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const auto f = SplitCsvLine(line);
+    const RunDraw draw = DrawRun(spec, RowIndex(line));
+    const RunSummary direct = RunClosedLoop(LoadScenarioConfig(spec.base_path, draw.overrides));
+    ASSERT_EQ(direct.loops.size(), 3u);
+    const LoopMetrics& full = direct.loops[2];
+    for (std::size_t l = 0; l < 2; ++l) {
+      const LoopMetrics& m = direct.loops[l];
+      ASSERT_EQ(m.status, "ok");
+      const double roll = 100.0 * (m.effort_applied_Nms.x() - full.effort_applied_Nms.x()) / full.effort_applied_Nms.x();
+      EXPECT_NEAR(std::strtod(f[column(m.name + "_penalty_roll_pct")].c_str(), nullptr), roll, 1e-9 * std::fabs(roll))
+          << m.name;
+      EXPECT_EQ(f[column(m.name + "_converged")], m.converged ? "1" : "0");
+    }
+    // The headline columns are the first compared loop's (deg1 vs full).
+    EXPECT_EQ(f[column("penalty_roll_pct")], f[column("deg1_penalty_roll_pct")]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3);
+  const std::string summary = ReadFile(dir_ / "run" / "summary.json");
+  for (const char* key : {"\"deg1\": {", "\"deg3\": {", "\"full\": {", "\"penalty_vs_reference\"", "\"against\": \"full\"",
+                          "\"settle_time_s\"", "\"penalty_reference\": \"full\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
+  }
+  // Both compared loops have their penalty statistics over the 3 runs (all ok): "included": 3 twice.
+  std::size_t included = 0;
+  for (std::size_t at = summary.find("\"included\": 3"); at != std::string::npos; at = summary.find("\"included\": 3", at + 1)) {
+    ++included;
+  }
+  EXPECT_GE(included, 3u);  // penalties (headline), deg1's and deg3's
+  const std::string histogram = ReadFile(dir_ / "run" / "histogram.csv");
+  EXPECT_NE(histogram.find("\ndeg3_penalty_roll_pct,"), std::string::npos) << histogram;
+}
+
+}  // namespace
+}  // namespace magsim::mc
