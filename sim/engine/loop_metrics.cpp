@@ -17,6 +17,17 @@ void MetricsRecorder::TrackModes(const std::vector<std::string>& mode_names) {
   for (const std::string& name : mode_names) metrics.mode_efforts.push_back(ModeEffort{name});
 }
 
+void MetricsRecorder::AccumulateMode(std::size_t mode, const ActuatorOutput& out, double dt) {
+  // The same terms as the run's sums (finite terms whose sums stayed finite there: so do these).
+  ModeEffort& E = metrics.mode_efforts[mode];
+  const Eigen::Vector3d& m_B = out.m_B_Am2;
+  E.effort_applied_Nms += out.tau_B_Nm.cwiseAbs() * dt;
+  E.dipole_effort_Am2s += (std::fabs(m_B.x()) + std::fabs(m_B.y()) + std::fabs(m_B.z())) * dt;
+  E.dipole_energy_A2m4s += m_B.squaredNorm() * dt;
+  E.wheel_effort_Nms += std::fabs(out.tau_wheel_Nm) * dt;
+  E.active_time_s += dt;
+}
+
 void MetricsRecorder::Finish(double h_w, double end_time_s, double dt, bool alive) {
   LoopMetrics& M = metrics;
   M.final_wheel_momentum_Nms = h_w;

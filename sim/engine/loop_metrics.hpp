@@ -99,6 +99,9 @@ class MetricsRecorder {
   LoopMetrics metrics;
 
  private:
+  /// The step's terms added to the effort of flight mode `mode` (with modes only).
+  void AccumulateMode(std::size_t mode, const ActuatorOutput& out, double dt_s);
+
   double settling_band_rad_;
   double convergence_tolerance_rad_;
   double last_unsettled_time_s_{0.0};
@@ -170,15 +173,7 @@ inline bool MetricsRecorder::Accumulate(const Eigen::Vector3d& T_c_B, const Eige
   M.wheel_effort_Nms = wheel_effort;
   M.max_dipole_Am2 = std::max({M.max_dipole_Am2, std::fabs(m_B.x()), std::fabs(m_B.y()), std::fabs(m_B.z())});
   M.peak_dipole_commanded_Am2 = std::max(M.peak_dipole_commanded_Am2, m_commanded_B.cwiseAbs().maxCoeff());
-  if (!M.mode_efforts.empty()) {
-    // The same terms as the run's sums (a sum of finite terms that stayed finite above: so do these).
-    ModeEffort& E = M.mode_efforts[mode];
-    E.effort_applied_Nms += out.tau_B_Nm.cwiseAbs() * dt;
-    E.dipole_effort_Am2s += (std::fabs(m_B.x()) + std::fabs(m_B.y()) + std::fabs(m_B.z())) * dt;
-    E.dipole_energy_A2m4s += m_B.squaredNorm() * dt;
-    E.wheel_effort_Nms += std::fabs(out.tau_wheel_Nm) * dt;
-    E.active_time_s += dt;
-  }
+  if (!M.mode_efforts.empty()) AccumulateMode(mode, out, dt);  // out of line: Accumulate stays small enough to inline
   return true;
 }
 
