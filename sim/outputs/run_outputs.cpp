@@ -240,6 +240,18 @@ void WritePenaltyMembers(JsonWriter& j, const Penalties& p) {
   j.Number("dipole_energy", p.dipole_energy);
 }
 
+// `loops`: per loop its name and penalty members.
+void WritePenaltyList(JsonWriter& j, const std::vector<std::pair<std::string, Penalties>>& penalties) {
+  j.BeginArray("loops");
+  for (const auto& [name, p] : penalties) {
+    j.BeginObject();
+    j.String("name", name);
+    WritePenaltyMembers(j, p);
+    j.EndObject();
+  }
+  j.EndArray();
+}
+
 }  // namespace
 
 void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
@@ -307,14 +319,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
   j.BeginObject("penalties");
   j.String("reference", c.penalty_reference);
   j.String("definition", "per allocation loop: 100 (E_loop - E_reference) / E_reference of the applied effort integrals");
-  j.BeginArray("loops");
-  for (const auto& [name, lp] : ComputeLoopPenalties(s, c.penalty_reference)) {
-    j.BeginObject();
-    j.String("name", name);
-    WritePenaltyMembers(j, lp);
-    j.EndObject();
-  }
-  j.EndArray();
+  WritePenaltyList(j, ComputeLoopPenalties(s, c.penalty_reference));
   j.EndObject();
   const std::string ideal = IdealLoopName(s);
   if (!ideal.empty()) {
@@ -322,14 +327,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
     j.String("ideal", ideal);
     j.String("definition", "per allocation loop: 100 (E_loop - E_ideal) / E_ideal of the applied effort integrals "
                            "(the ideal loop has no rods: its dipole penalties are null)");
-    j.BeginArray("loops");
-    for (const auto& [name, lp] : ComputeIdealPenalties(s)) {
-      j.BeginObject();
-      j.String("name", name);
-      WritePenaltyMembers(j, lp);
-      j.EndObject();
-    }
-    j.EndArray();
+    WritePenaltyList(j, ComputeIdealPenalties(s));
     j.EndObject();
   }
   WriteScenarioJson(j, c, s.truth_label, s.truth_model_file, s.bdot_gain_resolved);

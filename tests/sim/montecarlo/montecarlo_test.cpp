@@ -75,6 +75,15 @@ class MonteCarlo : public ::testing::Test {
       "  - {key: spacecraft.initial_attitude_deg, normal: {mean: 0, std: 1, size: 3}}\n"
       "  - {key: allocation.method, choice: [eq24, least_squares]}\n";
 
+  // Runs the campaign into DIR/run, opens its runs.csv in `in` and returns the header's names.
+  std::vector<std::string> RunAndOpenRows(const CampaignSpec& spec, std::ifstream& in) {
+    RunCampaign(spec, Options("run"));
+    in.open(dir_ / "run" / "runs.csv");
+    std::string line;
+    std::getline(in, line);
+    return SplitCsvLine(line);
+  }
+
   CampaignOptions Options(const std::string& name, int threads = 1) {
     CampaignOptions o;
     o.output_dir = (dir_ / name).string();
@@ -447,11 +456,9 @@ TEST_F(MonteCarlo, LoopsWithUserNamesGetPenaltiesAndStatistics) {
                       "{name: full, actuation: allocation, model: {model: IGRF12, kind: reference}}]\"\n"
                    << "dispersions:\n  - {key: spacecraft.inertia_scale, uniform: {min: 0.95, max: 1.05}}\n";
   const CampaignSpec spec = LoadCampaignSpec(p.string());
-  RunCampaign(spec, Options("run"));
-  std::ifstream in(dir_ / "run" / "runs.csv");
+  std::ifstream in;
+  const std::vector<std::string> header = RunAndOpenRows(spec, in);
   std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = SplitCsvLine(line);
   const auto column = [&](const std::string& name) {
     const auto at = std::find(header.begin(), header.end(), name);
     EXPECT_NE(at, header.end()) << name;
