@@ -1,17 +1,21 @@
 #include "closed_loop.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include <Eigen/Geometry>
 
 #include "control/attitude_command.hpp"
 #include "core/attitude.hpp"
+#include "core/constants.hpp"
 #include "dynamics/disturbances/disturbance.hpp"
 #include "dynamics/rigid_body_batch.hpp"
 #include "sim/engine/loop.hpp"
 #include "sim/engine/loop_builder.hpp"
 #include "sim/engine/loop_environment.hpp"
+#include "sim/io/general_format.hpp"
 
 namespace magsim {
 namespace {
@@ -27,14 +31,26 @@ std::vector<std::string> ModeNames(const ScenarioConfig& c) {
   return names;
 }
 
-// A loop whose numbers stop being finite stops there, before the non-finite values reach its log or
-// its metrics: what it wrote and summed so far stays finite, and its status says why it stopped.
-void StopNonFinite(Loop& L, double t_s, const std::string& what) {
+// A loop stops where its numbers stop being finite, before the non-finite values reach its log or
+// its metrics (what it wrote and summed so far stays finite), or where its rate leaves
+// metrics.max_rate_deg_s (docs/outputs.md says why that bound is physical). Its status says why,
+// stopped_at_s when, and its final values stay unmeasured (null).
+void StopLoop(Loop& L, double t_s, const char* status, const std::string& what) {
   L.alive = false;
-  L.metrics.metrics.status = "non_finite";
-  L.metrics.metrics.message = what + " became non-finite at t = " + std::to_string(t_s) +
-                              " s; the loop stopped there and its metrics cover the run up to that step";
+  LoopMetrics& M = L.metrics.metrics;
+  M.status = status;
+  M.stopped_at_s = t_s;
+  M.message = what + " at t = " + std::to_string(t_s) + " s; the loop stopped there and its metrics cover the run up to that step";
 }
+
+// A rate in a message: four significant digits say enough about a loop that is spinning away.
+std::string RateText(double deg_s) {
+  char text[32];
+  FormatGeneral(text, deg_s, 4)[0] = '\0';
+  return text;
+}
+
+void StopNonFinite(Loop& L, double t_s, const std::string& what) { StopLoop(L, t_s, "non_finite", what + " became non-finite"); }
 
 constexpr const char* kNonFiniteOutputs = "the commanded torque or the actuator outputs";
 
@@ -55,9 +71,10 @@ class Simulation {
         bodies_(plant_),
         steps_(c.StepCount()),
         control_ratio_(c.StepsPerControlSample()),
-        log_ratio_(sink ? c.StepsPerLogSample() : 0) {
+        log_ratio_(sink ? c.StepsPerLogSample() : 0),
+        max_rate_squared_(c.metrics.max_rate_rad_s * c.metrics.max_rate_rad_s) {
     LogLayout layout;
-    columns_ = DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+    columns_ = DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), c.disturbances.SurfaceForces());
     row_.assign(layout.width(), 0.0);
     LoopBuildContext build{c, environment_, InitialBodyState(c, environment_.orbit()), inertia_};
     if (c.FliesFlightModes()) {
@@ -67,8 +84,15 @@ class Simulation {
     }
     loops_.reserve(c.loops.size());
     for (std::size_t i = 0; i < c.loops.size(); ++i) loops_.push_back(MakeLoop(build, i));
-    for (const DisturbanceEntry& d : kDisturbances) {
-      if (auto stage = d.make(c.disturbances, inertia_)) disturbances_.push_back(std::move(stage));
+    disturbances_ = MakeDisturbances(c, environment_, inertia_);
+    T_sources_B_.fill(Eigen::Vector3d::Zero());
+    if (columns_.disturbances) {  // per-source torques: log columns and statistics
+      for (Loop& L : loops_) {
+        for (const DisturbanceEntry& d : kDisturbances) L.metrics.metrics.disturbance_torques.push_back({std::string(d.name)});
+      }
+      for (const DisturbanceStage& d : disturbances_) {
+        for (Loop& L : loops_) L.metrics.metrics.disturbance_torques[d.source].on = true;
+      }
     }
     stepping_.reserve(loops_.size());
   }
@@ -103,6 +127,12 @@ class Simulation {
       const RigidBodyState next = bodies_.Get(b);
       if (!next.w_BI_B_rad_s.allFinite() || !next.q_IB.coeffs().allFinite() || !std::isfinite(next.wheel_momentum_Nms)) {
         StopNonFinite(L, t + c_.step_s, "the state");  // L.body keeps the last finite state
+        continue;
+      }
+      if (next.w_BI_B_rad_s.squaredNorm() > max_rate_squared_) {  // L.body keeps the last state within the bound
+        StopLoop(L, t + c_.step_s, "rate_bound",
+                 "|w_BI_B| = " + RateText(next.w_BI_B_rad_s.norm() * kRadToDeg) +
+                     " deg/s left metrics.max_rate_deg_s = " + FormatDouble(c_.metrics.max_rate_rad_s * kRadToDeg));
         continue;
       }
       L.body = next;
@@ -142,7 +172,7 @@ class Simulation {
     const EulerAngles321 angles = Euler321From_R_BO(R_BO);
     const Eigen::Vector3d attitude(angles.roll_rad, angles.pitch_rad, angles.yaw_rad);
     const Eigen::Vector3d B_true_B = R_BI * environment_.B_true_I_T();
-    const Eigen::Vector3d error = L.metrics.ObserveAttitude(t, command, attitude);
+    const Eigen::Vector3d error = L.metrics.ObserveAttitude(t, command, attitude, L.body.wheel_momentum_Nms);
 
     if (last) {  // the final instant: its state and error, nothing applied after it
       L.metrics.RecordFinal(attitude, error);
@@ -163,21 +193,33 @@ class Simulation {
       return;
     }
     L.m_delivered_B_Am2 = out.m_B_Am2;
-    if (log_now) Log(li, t, attitude, B_true_B, &out);
     Eigen::Vector3d T_ext_B = out.T_mag_B_Nm;
-    const DisturbanceInputs disturbance_inputs{R_BI, sample.r_I_m, B_true_B};
-    for (const auto& d : disturbances_) T_ext_B += d->Torque_B_Nm(disturbance_inputs);
-    if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, out, L.allocation.near_singular, c_.step_s)) {
+    const DisturbanceInputs disturbance_inputs{R_BI,
+                                               sample.r_I_m,
+                                               B_true_B,
+                                               environment_.v_I_m_s(),
+                                               environment_.sun().r_Sun_I_m,
+                                               environment_.illuminated_fraction(),
+                                               t};
+    for (const DisturbanceStage& d : disturbances_) {
+      const Eigen::Vector3d T_B = d.stage->Torque_B_Nm(disturbance_inputs);
+      T_ext_B += T_B;
+      if (columns_.disturbances) T_sources_B_[d.source] = T_B;
+    }
+    if (log_now) Log(li, t, attitude, B_true_B, &out);
+    if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, L.allocation.m_B_Am2, out, L.allocation.near_singular, c_.step_s, L.mode())) {
       StopNonFinite(L, t, FiniteCommandAndOutputs(L.law_output, out) ? "an effort integral" : kNonFiniteOutputs);
       return;
     }
+    if (columns_.disturbances) L.metrics.AccumulateDisturbances(T_sources_B_, c_.step_s);
     bodies_.Set(stepping_.size(), L.body, T_ext_B, out.tau_wheel_Nm);
     stepping_.push_back(li);
   }
 
   void Log(std::size_t li, double t, const Eigen::Vector3d& attitude, const Eigen::Vector3d& B_true_B,
            const ActuatorOutput* out) {
-    loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data());
+    loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data(),
+                      out ? std::span<const Eigen::Vector3d>(T_sources_B_) : std::span<const Eigen::Vector3d>());
     sink_(li, LogRow(row_.data(), row_.size()));
   }
 
@@ -188,7 +230,9 @@ class Simulation {
   LoopEnvironment environment_;
   CommandSchedule schedule_;
   std::vector<Loop> loops_;
-  std::vector<std::unique_ptr<Disturbance>> disturbances_;  ///< the registry's sources that are on, in its order
+  std::vector<DisturbanceStage> disturbances_;  ///< the registry's sources that are on, in its order
+  /// This step's torque of every source (zero when off), for the log columns and the statistics.
+  std::array<Eigen::Vector3d, kDisturbances.size()> T_sources_B_;
   RigidBodyBatch bodies_;
   std::vector<std::size_t> stepping_;  ///< the loops whose bodies are in `bodies_` this step
   LoopColumns columns_;
@@ -197,6 +241,7 @@ class Simulation {
   long long steps_;
   long long control_ratio_;
   long long log_ratio_;
+  double max_rate_squared_;            ///< metrics.max_rate_deg_s squared [rad²/s²] (inf: no bound)
   double bdot_gain_{std::nan("")};
 };
 
@@ -204,13 +249,13 @@ class Simulation {
 
 LogLayout LoopLogLayout(const ScenarioConfig& c) {
   LogLayout layout;
-  DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+  DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), c.disturbances.SurfaceForces());
   return layout;
 }
 
 LoopColumns LoopLogColumns(const ScenarioConfig& c) {
   LogLayout layout;
-  return DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+  return DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), c.disturbances.SurfaceForces());
 }
 
 double PenaltyPercent(double e_model, double e_reference) {

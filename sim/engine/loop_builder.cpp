@@ -1,5 +1,6 @@
 #include "loop_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -90,12 +91,37 @@ double ResolveBdotGain(const ScenarioConfig& c, OrbitPropagator& orbit, const Ei
   return AvanziniGiuliettiGain_Nms(n_rad_s, SmallestPrincipalInertia_kgm2(inertia), xi_m);
 }
 
+std::vector<DisturbanceStage> MakeDisturbances(const ScenarioConfig& c, LoopEnvironment& environment,
+                                               const Eigen::Matrix3d& inertia_kgm2) {
+  double inclination_rad = 0.0;  // read by harris_priester_exponent: by_inclination only
+  if (c.disturbances.aerodynamic && c.environment.atmosphere == AtmosphereModel::kHarrisPriester) {
+    const OrbitState s = environment.orbit().At(0.0);
+    const Eigen::Vector3d h = s.r_I_m.cross(s.v_I_m_s);  // the orbit normal: cos i = ĥ·ẑ
+    inclination_rad = std::acos(std::clamp(h.z() / h.norm(), -1.0, 1.0));
+  }
+  const std::vector<Facet> facets = c.spacecraft.surface.Facets();
+  const DisturbanceSetup setup{c.disturbances, inertia_kgm2, facets, c.environment.Atmosphere(inclination_rad)};
+  std::vector<DisturbanceStage> stages;
+  for (std::size_t i = 0; i < kDisturbances.size(); ++i) {
+    auto stage = kDisturbances[i].make(setup);
+    if (!stage) continue;
+    if (kDisturbances[i].reads_sun(setup)) environment.EnableSun();
+    stages.push_back({std::move(stage), i});
+  }
+  return stages;
+}
+
 Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
   const ScenarioConfig& c = b.config;
   const LoopConfig& lc = c.loops[index];
   const long long control_ratio = c.StepsPerControlSample();
   Loop L;
   L.metrics = MetricsRecorder(c.metrics.settling_band_rad, c.metrics.convergence_tolerance_rad);
+  if (!c.flight.modes.empty()) {
+    std::vector<std::string> mode_names;
+    for (const ModeSpec& m : c.flight.modes) mode_names.push_back(m.name);
+    L.metrics.TrackModes(mode_names);
+  }
   L.metrics.metrics.name = lc.name;
   L.sensors = std::make_unique<SensorSuite>(c.sensors, c.seed);
   for (const EstimatorEntry& e : kEstimators) {

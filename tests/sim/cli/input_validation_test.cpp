@@ -294,7 +294,7 @@ TEST(FiniteOutputs, NonFiniteOrHugeScenarioNumbersAreRefusedAtTheKey) {
   }
 }
 
-// A loop driven to divergence by the largest allowed gains stops with status non_finite: its log
+// A loop driven to divergence by the largest allowed gains, with the rate bound off, stops with status non_finite: its log
 // and the summaries hold only finite numbers (the ideal loop's Bmodel columns are documented nan:
 // it has no model).
 TEST(FiniteOutputs, ADivergingLoopStopsBeforeWritingAnyNonFiniteNumber) {
@@ -306,7 +306,8 @@ TEST(FiniteOutputs, ADivergingLoopStopsBeforeWritingAnyNonFiniteNumber) {
             ".D_s=1e6 --set controller." + axis + ".N_rad_s=1e6";
   }
   const CommandResult r = RunMagsim("run " + ShellQuote(kPaperConfig) + " --quiet --set duration_s=200 --set " +
-                                        "output.log_interval_s=0.5" + sets + " --output " + ShellQuote(out),
+                                        "output.log_interval_s=0.5 --set metrics.max_rate_deg_s=.inf" + sets +
+                                        " --output " + ShellQuote(out),
                                     dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string summary = magsim_test::ReadText(out + "/summary.json");
@@ -464,6 +465,25 @@ TEST(LocatedMessages, ModelDegreeInertiaAndOrbitErrorsNameTheKeyOrFlag) {
   const std::string sso = ErrorOf([] { LoadScenarioConfig(kPaperConfig, {"orbit.altitude_km=8000"}); });
   EXPECT_TRUE(Contains(sso, "orbit.altitude_km = 8000: no sun-synchronous circular orbit exists at this altitude"))
       << sso;
+}
+
+TEST(LocatedMessages, SurfaceAndAtmosphereKeysExitWith2NamingTheKey) {
+  const TempDir dir;
+  const std::string run = "run " + ShellQuote(std::string(MAGSIM_SOURCE_DIR) + "/configs/cubesat_3u_disturbances.yaml") + " --check ";
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box.specular=0.9", dir),
+                "spacecraft.box.diffuse = 0.2: specular + diffuse must not exceed 1", "box reflectivities");
+  ExpectRefused(RunMagsim(run + "--set environment.atmosphere=jacchia", dir),
+                "environment.atmosphere = jacchia: must be one of exponential, harris_priester, constant", "atmosphere word");
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box=null", dir),
+                "disturbances.aerodynamic = true: needs the spacecraft's outer surface", "no facets");
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box=null --set " +
+                              ShellQuote("spacecraft.surfaces=[{area_m2: 0.01, normal_B: [0.7, 0.7, 0], cp_B_m: [0, 0, 0]}]"),
+                          dir),
+                "spacecraft.surfaces[0].normal_B = ", "normal not unit");
+  ExpectRefused(RunMagsim(run + "--set spacecraft.box=null --set " +
+                              ShellQuote("spacecraft.surfaces=[{area_m2: -1, normal_B: [1, 0, 0], cp_B_m: [0, 0, 0]}]"),
+                          dir),
+                "spacecraft.surfaces[0].area_m2 = -1: must be within (0, 100] m²", "negative area");
 }
 
 TEST(LocatedMessages, LongValuesAreQuotedToAbout80Bytes) {
