@@ -3,6 +3,7 @@
 # the multiplicative EKF with gyro bias (docs/estimation.md).
 add_library(magsim_estimation
   estimator_registry.cpp
+  vector_estimators.cpp
   vector_observation.cpp
   triad.cpp
   quest.cpp

@@ -6,6 +6,7 @@ add_library(magsim_sensors
   attitude_knowledge.cpp
   gyro.cpp
   sun_sensor.cpp
+  sun_sensor_stage.cpp
   sensor_registry.cpp
   sensor_suite.cpp
 )

@@ -10,6 +10,9 @@
 
 namespace magsim {
 
+/// What a TruthSample's Sun direction refers to when the run does not compute the Sun.
+inline const Eigen::Vector3d kNoSunDirection{0.0, 0.0, 0.0};
+
 struct TruthSample {
   const Eigen::Vector3d& attitude_rad;     ///< true roll, pitch, yaw of B relative to O [rad]
   const Eigen::Matrix3d& R_BI;             ///< true inertial → body [-]
@@ -20,6 +23,11 @@ struct TruthSample {
   const Eigen::Vector3d& B_true_B_T;       ///< true field in body axes [T]
   double wheel_momentum_Nms;               ///< wheel momentum h_w [N·m·s]
   const Eigen::Vector3d& m_rods_on_B_Am2;  ///< the rods' dipole if on at this instant, else 0 [A·m²]
+  double t_s{0.0};                         ///< time of the sample [s]
+  /// True unit vector from the satellite to the Sun in body axes [-]; meaningful only when the run
+  /// computes the Sun (a sun sensor is configured), zero otherwise.
+  const Eigen::Vector3d& sun_B{kNoSunDirection};
+  double illuminated_fraction{1.0};        ///< ν ∈ [0, 1] (environment/shadow.hpp); 1 when the Sun is off [-]
 };
 
 struct Measurement {
@@ -27,6 +35,11 @@ struct Measurement {
   Eigen::Vector3d b_meas_B_T{Eigen::Vector3d::Zero()};        ///< magnetometer reading in body axes [T]
   Eigen::Vector3d w_BI_B_rad_s{Eigen::Vector3d::Zero()};      ///< body rate w_BI_B (rate sensor) [rad/s]
   double wheel_momentum_Nms{0.0};                             ///< wheel momentum h_w (tachometer) [N·m·s]
+  /// Sun sensor (sensors/sun_sensor_stage.hpp): measured unit vector to the Sun in body axes, zero
+  /// when invalid (eclipse, outside the FOV, no sun sensor) [-].
+  Eigen::Vector3d sun_B{Eigen::Vector3d::Zero()};
+  bool sun_valid{false};                                      ///< sun_B holds a valid reading
+  bool sun_new{false};                                        ///< sun_B was sampled at this control sample
   // Attitude estimate (estimation/attitude_estimator.hpp).
   Eigen::Vector3d attitude_est_rad{Eigen::Vector3d::Zero()};  ///< estimated roll, pitch, yaw of B relative to O [rad]
   Eigen::Matrix3d R_BI_est{Eigen::Matrix3d::Identity()};      ///< inertial → body with the estimated attitude [-]

@@ -25,10 +25,11 @@ struct SensorEntry {
   std::string_view name;   ///< the section under `sensors`
   std::string_view doc;
   /// The stage for `config`, or null when the sensor is ideal (the truth is then reported).
-  /// `run_seed` seeds its noise stream, named after the sensor.
-  std::unique_ptr<SensorStage> (*make)(const SensorsConfig& config, std::uint64_t run_seed);
+  /// `run_seed` seeds its noise stream, named after the sensor; `control_period_s` is the period of
+  /// the samples the stage is called at [s] (a sensor period of 0 means it).
+  std::unique_ptr<SensorStage> (*make)(const SensorsConfig& config, std::uint64_t run_seed, double control_period_s);
 };
 
-extern const std::array<SensorEntry, 1> kSensors;
+extern const std::array<SensorEntry, 3> kSensors;
 
 }  // namespace magsim

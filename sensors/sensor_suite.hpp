@@ -16,7 +16,8 @@ namespace magsim {
 
 class SensorSuite {
  public:
-  SensorSuite(const SensorsConfig& config, std::uint64_t run_seed);
+  /// control_period_s: the period Sample is called at [s].
+  SensorSuite(const SensorsConfig& config, std::uint64_t run_seed, double control_period_s);
   /// The readings of one control sample, in place (the hot path copies no Measurement).
   void Sample(const TruthSample& truth, Measurement& m) {
     m.b_meas_B_T = truth.B_true_B_T;

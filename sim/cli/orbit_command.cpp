@@ -17,6 +17,8 @@
 #include "sim/io/csv.hpp"
 #include "sim/io/general_format.hpp"
 #include "sim/io/interrupt.hpp"
+#include "environment/shadow.hpp"
+#include "environment/sun.hpp"
 #include "orbits/orbit_propagator.hpp"
 #include "sim/config/scenario_config.hpp"
 
@@ -30,7 +32,7 @@ constexpr double kMaxRows = 1e7;
 
 constexpr const char* kHeader =
     "time_s,utc,x_I_km,y_I_km,z_I_km,vx_I_km_s,vy_I_km_s,vz_I_km_s,x_E_km,y_E_km,z_E_km,vx_E_km_s,vy_E_km_s,"
-    "vz_E_km_s,latitude_deg,longitude_deg,altitude_km\n";
+    "vz_E_km_s,latitude_deg,longitude_deg,altitude_km,sun_x_I_km,sun_y_I_km,sun_z_I_km,illuminated_fraction\n";
 
 void WriteOrbitCsv(const ScenarioConfig& c, double interval_s, std::ostream& out) {
   auto orbit = MakeOrbitPropagator(c.orbit, c.epoch);
@@ -44,10 +46,15 @@ void WriteOrbitCsv(const ScenarioConfig& c, double interval_s, std::ostream& out
     const Eigen::Vector3d v_E =
         R_IE_t.transpose() * (s.v_I_m_s - Eigen::Vector3d(0.0, 0.0, kEarthRotationRate_rad_s).cross(s.r_I_m));
     const GeodeticPosition g = EcefToGeodetic(r_E);
+    // The Sun from the Earth's centre in I (environment/sun.hpp) and the satellite's illuminated
+    // fraction with the scenario's shadow model (environment.shadow).
+    const SunPosition sun = LowPrecisionSunPosition(c.epoch.PlusSeconds(t));
+    const double nu = IlluminatedFraction(c.environment.shadow, s.r_I_m, sun.r_Sun_I_m);
     const double values[] = {s.r_I_m.x() / 1e3, s.r_I_m.y() / 1e3, s.r_I_m.z() / 1e3, s.v_I_m_s.x() / 1e3,
                              s.v_I_m_s.y() / 1e3, s.v_I_m_s.z() / 1e3, r_E.x() / 1e3, r_E.y() / 1e3, r_E.z() / 1e3,
                              v_E.x() / 1e3, v_E.y() / 1e3, v_E.z() / 1e3, g.latitude_rad * kRadToDeg,
-                             g.longitude_rad * kRadToDeg, g.height_m / 1e3};
+                             g.longitude_rad * kRadToDeg, g.height_m / 1e3, sun.r_Sun_I_m.x() / 1e3,
+                             sun.r_Sun_I_m.y() / 1e3, sun.r_Sun_I_m.z() / 1e3, nu};
     std::vector<CsvCell> row = {t, FormatUtcIso8601(c.epoch.PlusSeconds(t))};
     for (double v : values) {
       if (!std::isfinite(v)) throw InputError(c.source_file + ": orbit at t = " + FormatDouble(t) + " s is not finite");
@@ -75,7 +82,9 @@ void AddOrbitSubcommand(CLI::App& app) {
   cmd->add_option("--output", o->output, "CSV file (default stdout); appears only when complete");
   cmd->footer(
       "Columns: time_s, utc, position [km] and velocity [km/s] in the inertial frame I (for a TLE: TEME)\n"
-      "and in the Earth-fixed frame E (one GMST rotation), WGS-84 latitude/longitude [deg], height [km].");
+      "and in the Earth-fixed frame E (one GMST rotation), WGS-84 latitude/longitude [deg], height [km],\n"
+      "the Sun from the Earth's centre in I [km] (low-precision ephemeris, mean equator and equinox of date,\n"
+      "used as I) and the satellite's illuminated fraction (environment.shadow).");
   cmd->callback([o] {
     // Computes before it writes: Ctrl-C ends it at once, removing the --output temporary first.
     InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);

@@ -127,6 +127,36 @@ bool ScenarioConfig::SensorColumns() const {
          actuators.rod_duty_cycle < 1.0;
 }
 
+namespace {
+
+// A sensor stage runs at control samples: its own period is the control period (0) or a whole
+// multiple of it.
+bool WholeMultipleOfControlPeriod(double period_s, double control_period_s) {
+  if (period_s == 0.0) return true;
+  const double n = std::round(period_s / control_period_s);
+  return n >= 1.0 && std::fabs(period_s - n * control_period_s) <= 1e-9 * period_s;
+}
+
+void ValidateDetermination(const ScenarioConfig& c, const schema::Checker& check) {
+  const double control_s = c.ControlPeriod_s();
+  if (c.sensors.gyro) {
+    check.Require(WholeMultipleOfControlPeriod(c.sensors.gyro->sample_period_s, control_s), "sensors.gyro.sample_period_s",
+                  "must be 0 (= the control period) or a whole multiple of the control period");
+  }
+  if (c.sensors.sun_sensor) {
+    check.Require(WholeMultipleOfControlPeriod(c.sensors.sun_sensor->sample_period_s, control_s),
+                  "sensors.sun_sensor.sample_period_s",
+                  "must be 0 (= the control period) or a whole multiple of the control period");
+  }
+  const EstimatorKind e = c.sensors.attitude.estimator;
+  if (e == EstimatorKind::kTriad || e == EstimatorKind::kQuest) {
+    check.Require(c.sensors.sun_sensor.has_value(), "sensors.attitude.estimator",
+                  "triad and quest need two vectors: configure sensors.sun_sensor (mekf runs on the magnetometer alone)");
+  }
+}
+
+}  // namespace
+
 void ScenarioConfig::Validate(const schema::Checker& check) const {
   check.Require(StepCount() > 0, "duration_s", "must be a whole multiple of step_s");
   check.Require(StepsPerControlSample() > 0, "controller.control_period_s",
@@ -152,6 +182,7 @@ void ScenarioConfig::Validate(const schema::Checker& check) const {
   check.Require(log_interval_s == 0.0 || StepsPerLogSample() > 0, "output.log_interval_s",
                 "must be 0 (no logs) or a positive whole multiple of step_s");
   ValidateModes(*this, check);
+  ValidateDetermination(*this, check);
 }
 
 ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std::string>& set_flags) {

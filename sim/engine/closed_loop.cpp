@@ -21,6 +21,10 @@ Eigen::Matrix3d InertiaOf(const ScenarioConfig& c) {
          c.spacecraft.inertia_scale;
 }
 
+LoopExtraColumns ExtraColumns(const ScenarioConfig& c) {
+  return {c.sensors.sun_sensor.has_value(), c.sensors.attitude.DeterminesFromVectors()};
+}
+
 std::vector<std::string> ModeNames(const ScenarioConfig& c) {
   std::vector<std::string> names;
   for (const ModeSpec& m : c.flight.modes) names.push_back(m.name);
@@ -57,7 +61,7 @@ class Simulation {
         control_ratio_(c.StepsPerControlSample()),
         log_ratio_(sink ? c.StepsPerLogSample() : 0) {
     LogLayout layout;
-    columns_ = DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+    columns_ = DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), ExtraColumns(c));
     row_.assign(layout.width(), 0.0);
     LoopBuildContext build{c, environment_, InitialBodyState(c, environment_.orbit()), inertia_};
     if (c.FliesFlightModes()) {
@@ -126,6 +130,7 @@ class Simulation {
           break;
         }
       }
+      if (L.estimation) L.metrics.metrics.estimation = L.estimation->metrics;
       summary.loops.push_back(L.metrics.metrics);
     }
     return summary;
@@ -151,9 +156,12 @@ class Simulation {
     }
     if (control_sample) {
       const Eigen::Vector3d& m_on = L.rods_off_when_sampling ? no_rod_field_ : L.m_delivered_B_Am2;
+      const double nu = environment_.illuminated_fraction();
+      if (environment_.sun_enabled()) sun_B_ = R_BI * environment_.sun_direction_I();
       L.Sample({attitude, R_BI, sample.R_OI, R_BO, L.body.w_BI_B_rad_s, environment_.w_OI_O_rad_s(), B_true_B,
-                L.body.wheel_momentum_Nms, m_on},
+                L.body.wheel_momentum_Nms, m_on, t, sun_B_, nu},
                command, t);
+      if (L.estimation) L.ObserveEstimate(L.body.w_BI_B_rad_s, nu);
     }
     const ActuatorOutput out = L.Actuate(B_true_B, step_in_period);
     // Non-finite commands or outputs stop the loop before they reach its log; between log rows the
@@ -177,7 +185,13 @@ class Simulation {
 
   void Log(std::size_t li, double t, const Eigen::Vector3d& attitude, const Eigen::Vector3d& B_true_B,
            const ActuatorOutput* out) {
-    loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data());
+    if (columns_.sun) {
+      const Eigen::Matrix3d R_BI = loops_[li].body.q_IB.conjugate().toRotationMatrix();
+      loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data(), R_BI * environment_.sun_direction_I(),
+                        environment_.illuminated_fraction());
+    } else {
+      loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data());
+    }
     sink_(li, LogRow(row_.data(), row_.size()));
   }
 
@@ -194,6 +208,7 @@ class Simulation {
   LoopColumns columns_;
   std::vector<double> row_;            ///< the log row being recorded
   const Eigen::Vector3d no_rod_field_{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d sun_B_{Eigen::Vector3d::Zero()};  ///< the true Sun in B of the loop being sampled
   long long steps_;
   long long control_ratio_;
   long long log_ratio_;
@@ -204,13 +219,13 @@ class Simulation {
 
 LogLayout LoopLogLayout(const ScenarioConfig& c) {
   LogLayout layout;
-  DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+  DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), ExtraColumns(c));
   return layout;
 }
 
 LoopColumns LoopLogColumns(const ScenarioConfig& c) {
   LogLayout layout;
-  return DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c));
+  return DeclareLoopColumns(layout, c.SensorColumns(), ModeNames(c), ExtraColumns(c));
 }
 
 double PenaltyPercent(double e_model, double e_reference) {

@@ -4,7 +4,8 @@
 
 namespace magsim {
 
-LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names) {
+LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names,
+                               LoopExtraColumns extra) {
   LoopColumns c;
   c.time = layout.Add("time_s");
   c.attitude = layout.Add("roll_deg", kRadToDeg);
@@ -27,6 +28,19 @@ LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vect
     layout.Add("pitch_est_deg", kRadToDeg);
     layout.Add("yaw_est_deg", kRadToDeg);
     c.rods_on = layout.Add("rods_on");
+  }
+  c.sun = extra.sun;
+  if (extra.sun) {  // the TRUE Sun seen from the satellite, in body axes, and the illuminated fraction
+    c.sun_B = layout.AddXyz("sun", "_B");
+    c.illuminated_fraction = layout.Add("illuminated_fraction");
+  }
+  c.estimation = extra.estimation;
+  if (extra.estimation) {  // determination error δθ in B, its angle, the rate error, 3σ of δθ, NEES
+    c.attitude_error = layout.AddXyz("att_err", "_deg", kRadToDeg);
+    c.error_angle = layout.Add("att_err_deg", kRadToDeg);
+    c.rate_error = layout.AddXyz("w_err", "_deg_s", kRadToDeg);
+    c.sigma3 = layout.AddXyz("att_3sigma", "_deg", kRadToDeg);
+    c.nees = layout.Add("nees");
   }
   c.mode = !mode_names.empty();
   if (c.mode) {

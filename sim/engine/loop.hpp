@@ -12,6 +12,7 @@
 /// disturb (dynamics/disturbances/), integrate (dynamics/rigid_body_batch.hpp, all loops together)
 /// and record (metrics from the truth, sim/engine/loop_metrics.hpp; log rows, log_layout.hpp).
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,6 +25,7 @@
 #include "estimation/attitude_estimator.hpp"
 #include "sensors/measurement.hpp"
 #include "sensors/sensor_suite.hpp"
+#include "sim/engine/estimation_metrics.hpp"
 #include "sim/engine/log_layout.hpp"
 #include "sim/engine/loop_metrics.hpp"
 
@@ -41,13 +43,25 @@ struct LoopColumns {
   std::size_t time, attitude, rate, T_c, T_applied, m_x, m_z, tau_wheel, h_wheel, B_used, B_true;
   bool sensors{false};  ///< the run models sensors or non-default rods: the sensor columns follow
   std::size_t m_y{0}, b_meas{0}, attitude_est{0}, rods_on{0};
+  bool sun{false};      ///< the run computes the Sun (a sun sensor): the true Sun in B and ν follow
+  std::size_t sun_B{0}, illuminated_fraction{0};
+  bool estimation{false};  ///< the loops determine their attitude from vectors: the error columns follow
+  std::size_t attitude_error{0}, error_angle{0}, rate_error{0}, sigma3{0}, nees{0};
   bool mode{false};     ///< the run flies flight modes: the last column is the mode's name
   std::size_t mode_index{0};
 };
 
+/// The columns a feature adds when it is configured (so that runs without it keep their columns).
+struct LoopExtraColumns {
+  bool sun{false};         ///< sun_x_B … illuminated_fraction
+  bool estimation{false};  ///< the determination error, its 3σ bounds and NEES
+};
+
 /// Declares the loop-log columns in `layout` (the paper configuration's 23, then the 8 sensor
-/// columns when sensor_columns, then `mode` when mode_names is not empty).
-LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names);
+/// columns when sensor_columns, the Sun's 4 and the determination's 11 when `extra` asks for them,
+/// then `mode` when mode_names is not empty).
+LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names,
+                               LoopExtraColumns extra = {});
 
 struct Loop {
   // Stages.
@@ -61,6 +75,7 @@ struct Loop {
   std::unique_ptr<ActuatorStage> actuators;
   bool rods_off_when_sampling{false};            ///< duty < 1: the magnetometer sees no rod field
   MetricsRecorder metrics{0.0, 0.0};
+  std::optional<EstimationRecorder> estimation;  ///< loops that determine their attitude from vectors
 
   // State.
   RigidBodyState body;
@@ -93,13 +108,23 @@ struct Loop {
                             B_true_B_T, step_in_period);
   }
 
+  /// The determination error at a control sample, after Sample (loops with `estimation`).
+  void ObserveEstimate(const Eigen::Vector3d& w_true_B_rad_s, double illuminated_fraction) {
+    Eigen::Matrix3d P;
+    const bool has_P = estimator->Covariance(P);
+    estimation->Observe(body.q_IB, measurement.R_BI_est, w_true_B_rad_s, measurement.w_BI_B_rad_s, has_P ? &P : nullptr,
+                        illuminated_fraction);
+  }
+
   /// The active flight mode's index (0 without modes).
   std::size_t mode() const { return modes ? modes->sequencer().active() : 0; }
 
   /// One log row (SI values in the slots of `columns`). `out`: this step's actuator outputs, or null
-  /// at the final instant (nothing is applied after it: zeros).
+  /// at the final instant (nothing is applied after it: zeros). sun_B, ν: the true Sun direction in
+  /// B and the illuminated fraction (read only with the Sun's columns).
   void Record(const LoopColumns& columns, double t_s, const Eigen::Vector3d& attitude_rad,
-              const Eigen::Vector3d& B_true_B_T, const ActuatorOutput* out, double* row) const {
+              const Eigen::Vector3d& B_true_B_T, const ActuatorOutput* out, double* row,
+              const Eigen::Vector3d& sun_B = kNoSunDirection, double illuminated_fraction = 1.0) const {
     const auto put3 = [row](std::size_t slot, const Eigen::Vector3d& v) {
       row[slot] = v.x();
       row[slot + 1] = v.y();
@@ -121,6 +146,19 @@ struct Loop {
       put3(columns.b_meas, measurement.b_meas_B_T);
       put3(columns.attitude_est, measurement.attitude_est_rad);
       row[columns.rods_on] = out ? out->rod_on_fraction : 0.0;
+    }
+    if (columns.sun) {
+      put3(columns.sun_B, sun_B);
+      row[columns.illuminated_fraction] = illuminated_fraction;
+    }
+    if (columns.estimation) {
+      // Loops without a determining estimator (none here: the choice is per run) would leave zeros.
+      const EstimationError e = estimation ? estimation->error : EstimationError{};
+      put3(columns.attitude_error, e.attitude_B_rad);
+      row[columns.error_angle] = e.angle_rad;
+      put3(columns.rate_error, e.rate_B_rad_s);
+      put3(columns.sigma3, e.sigma3_B_rad);
+      row[columns.nees] = e.nees;
     }
     if (columns.mode) row[columns.mode_index] = static_cast<double>(mode());
   }

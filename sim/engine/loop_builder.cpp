@@ -97,10 +97,23 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
   Loop L;
   L.metrics = MetricsRecorder(c.metrics.settling_band_rad, c.metrics.convergence_tolerance_rad);
   L.metrics.metrics.name = lc.name;
-  L.sensors = std::make_unique<SensorSuite>(c.sensors, c.seed);
+  L.sensors = std::make_unique<SensorSuite>(c.sensors, c.seed, c.ControlPeriod_s());
+  if (c.sensors.sun_sensor) b.environment.EnableSun();
+  // The references of on-board determination: the loop's own field model (the truth's field for a
+  // loop without one) and the ephemeris Sun (environment/sun.hpp).
+  const Eigen::Vector3d* B_reference_I =
+      lc.ideal() || lc.field_from_magnetometer() ? &b.environment.B_true_I_T() : b.environment.ModelField_I(lc.model);
+  const EstimatorContext estimator_context{c.sensors,
+                                           c.seed,
+                                           c.ControlPeriod_s(),
+                                           B_reference_I,
+                                           B_reference_I == &b.environment.B_true_I_T(),
+                                           c.sensors.sun_sensor ? &b.environment.sun_direction_I() : nullptr,
+                                           b.initial_body.q_IB};
   for (const EstimatorEntry& e : kEstimators) {
-    if (!L.estimator) L.estimator = e.make(c.sensors, c.seed);
+    if (!L.estimator) L.estimator = e.make(estimator_context);
   }
+  if (c.sensors.attitude.DeterminesFromVectors()) L.estimation.emplace();
   L.law = MakeLaw(b, lc, &L.modes);
   L.body = b.initial_body;
   L.measurement.B_used_B_T = Eigen::Vector3d::Constant(std::nan(""));

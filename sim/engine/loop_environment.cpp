@@ -52,6 +52,7 @@ void LoopEnvironment::Update(long long k, bool control_sample) {
   if (sun_enabled_) {
     sun_ = LowPrecisionSunPosition(config_.epoch.PlusSeconds(t));
     illuminated_fraction_ = IlluminatedFraction(config_.environment.shadow, sample_.r_I_m, sun_.r_Sun_I_m);
+    sun_direction_I_ = (sun_.r_Sun_I_m - sample_.r_I_m).normalized();
   }
   if (control_sample) {
     w_OI_O_ = orbit_->AngularVelocity_OI_O(s);

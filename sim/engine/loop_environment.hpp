@@ -41,6 +41,8 @@ class LoopEnvironment {
   bool sun_enabled() const { return sun_enabled_; }
   /// The Sun seen from the Earth's centre in I at the current step (valid when sun_enabled()).
   const SunPosition& sun() const { return sun_; }
+  /// The unit vector from the satellite to the Sun in I at the current step (zero when the Sun is off).
+  const Eigen::Vector3d& sun_direction_I() const { return sun_direction_I_; }
   /// The satellite's illuminated fraction ν ∈ [0, 1] at the current step (1 when the Sun is off).
   double illuminated_fraction() const { return illuminated_fraction_; }
 
@@ -69,6 +71,7 @@ class LoopEnvironment {
   double time_s_{0.0};
   bool sun_enabled_{false};
   SunPosition sun_{Eigen::Vector3d::Zero(), 0.0};
+  Eigen::Vector3d sun_direction_I_{Eigen::Vector3d::Zero()};
   double illuminated_fraction_{1.0};
 };
 

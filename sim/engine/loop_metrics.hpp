@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "control/modes/mode_sequencer.hpp"
 #include "dynamics/actuators.hpp"
 #include "core/attitude.hpp"
+#include "sim/engine/estimation_metrics.hpp"
 
 namespace magsim {
 
@@ -41,6 +43,9 @@ struct LoopMetrics {
   /// Flown modes {mode index, start_s, end_s (NaN: still active at the end)}; empty without `modes`.
   std::vector<ModeInterval> modes;
   double detumble_time_s{std::nan("")};  ///< end of the first bdot mode; NaN if it never ended or none
+  /// The determination error (sim/engine/estimation_metrics.hpp); empty unless the loop determines
+  /// its attitude from vectors.
+  std::optional<EstimationMetrics> estimation;
 };
 
 class MetricsRecorder {

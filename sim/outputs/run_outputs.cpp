@@ -194,6 +194,25 @@ void WritePenaltyMembers(JsonWriter& j, const Penalties& p) {
 
 }  // namespace
 
+// The determination error of a loop that estimates its attitude from vectors (estimation_metrics.hpp).
+void WriteDeterminationJson(JsonWriter& j, const EstimationMetrics& e) {
+  j.BeginObject("determination");
+  j.String("definition", "attitude error |δθ| of the on-board estimate against the truth at control samples; "
+                         "sunlit ν ≥ 0.5, eclipse ν < 0.5; NEES band: 95 % of χ² with 3 dof");
+  j.Number("rms_deg", e.whole.Rms_rad() * kRadToDeg);
+  j.Number("max_deg", e.whole.Max_rad() * kRadToDeg);
+  j.Number("sunlit_rms_deg", e.sunlit.Rms_rad() * kRadToDeg);
+  j.Number("sunlit_max_deg", e.sunlit.Max_rad() * kRadToDeg);
+  j.Number("eclipse_rms_deg", e.eclipse.Rms_rad() * kRadToDeg);
+  j.Number("eclipse_max_deg", e.eclipse.Max_rad() * kRadToDeg);
+  j.Number("rate_error_rms_deg_s", e.rate.Rms_rad() * kRadToDeg);
+  j.Integer("samples", e.whole.samples);
+  j.Integer("sunlit_samples", e.sunlit.samples);
+  j.Integer("nees_samples", e.nees_samples);
+  j.Number("nees_in_band_fraction", e.NeesInBandFraction());
+  j.EndObject();
+}
+
 void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
   JsonWriter j(out);
   j.BeginObject();
@@ -234,6 +253,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
       j.EndArray();
       j.Number("detumble_time_s", L.detumble_time_s);  // null: the first bdot mode never ended (or none)
     }
+    if (L.estimation) WriteDeterminationJson(j, *L.estimation);
     j.EndObject();
   }
   j.EndArray();
@@ -263,7 +283,14 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
   out << "loop,status,converged,final_roll_deg,final_pitch_deg,final_yaw_deg,settling_time_s,"
          "effort_cmd_x_Nms,effort_cmd_y_Nms,effort_cmd_z_Nms,effort_x_Nms,effort_y_Nms,effort_z_Nms,"
          "dipole_effort_Am2s,dipole_energy_A2m4s,wheel_effort_Nms,max_dipole_Am2,rod_saturated_steps,"
-         "wheel_saturated_steps,near_singular_steps\n";
+         "wheel_saturated_steps,near_singular_steps";
+  // The determination columns only when the loops determine their attitude (the choice is per run).
+  const bool determination = !s.loops.empty() && s.loops.front().estimation.has_value();
+  if (determination) {
+    out << ",determination_rms_deg,determination_max_deg,sunlit_rms_deg,sunlit_max_deg,eclipse_rms_deg,"
+           "eclipse_max_deg,rate_error_rms_deg_s,nees_in_band_fraction";
+  }
+  out << "\n";
   for (const LoopMetrics& L : s.loops) {
     std::vector<CsvCell> row = {L.name, L.status, L.converged ? "true" : "false"};
     for (double v : Degrees(L.final_attitude_rad)) row.emplace_back(v);
@@ -272,6 +299,14 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
     for (double v : Vec(L.effort_applied_Nms)) row.emplace_back(v);
     for (double v : {L.dipole_effort_Am2s, L.dipole_energy_A2m4s, L.wheel_effort_Nms, L.max_dipole_Am2}) row.emplace_back(v);
     for (long long n : {L.rod_saturated_steps, L.wheel_saturated_steps, L.near_singular_steps}) row.emplace_back(n);
+    if (determination && L.estimation) {
+      const EstimationMetrics& e = *L.estimation;
+      for (double v : {e.whole.Rms_rad(), e.whole.Max_rad(), e.sunlit.Rms_rad(), e.sunlit.Max_rad(), e.eclipse.Rms_rad(),
+                       e.eclipse.Max_rad(), e.rate.Rms_rad()}) {
+        row.emplace_back(v * kRadToDeg);  // empty when NaN (no sample in that set)
+      }
+      row.emplace_back(e.NeesInBandFraction());
+    }
     out << CsvLine(row);
   }
 }

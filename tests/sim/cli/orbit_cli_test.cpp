@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/test_support.hpp"
 
@@ -41,12 +42,21 @@ TEST(OrbitCli, WritesTheHeaderWithUnitsAndOneRowPerInterval) {
   std::getline(csv, header);
   EXPECT_EQ(header,
             "time_s,utc,x_I_km,y_I_km,z_I_km,vx_I_km_s,vy_I_km_s,vz_I_km_s,x_E_km,y_E_km,z_E_km,vx_E_km_s,vy_E_km_s,"
-            "vz_E_km_s,latitude_deg,longitude_deg,altitude_km");
+            "vz_E_km_s,latitude_deg,longitude_deg,altitude_km,sun_x_I_km,sun_y_I_km,sun_z_I_km,illuminated_fraction");
   int rows = 0;
   while (std::getline(csv, row)) {
     ++rows;
-    const double altitude_km = std::stod(row.substr(row.rfind(',') + 1));
-    EXPECT_NEAR(altitude_km, 500.0, 1e-6) << row;  // equatorial circular orbit: height = altitude
+    std::vector<std::string> cells;
+    std::istringstream fields(row);
+    for (std::string f; std::getline(fields, f, ',');) cells.push_back(f);
+    ASSERT_EQ(cells.size(), 21u) << row;
+    EXPECT_NEAR(std::stod(cells[16]), 500.0, 1e-6) << row;  // equatorial circular orbit: height = altitude
+    // The Sun's distance lies between perihelion and aphelion, 1 ∓ e⊕ au (e⊕ = 0.0167); ν ∈ [0, 1].
+    const double sun_au = std::hypot(std::stod(cells[17]), std::stod(cells[18]), std::stod(cells[19])) / 1.495978707e8;
+    EXPECT_GT(sun_au, 0.9832) << row;
+    EXPECT_LT(sun_au, 1.0168) << row;
+    const double nu = std::stod(cells[20]);
+    EXPECT_TRUE(nu >= 0.0 && nu <= 1.0) << row;
   }
   EXPECT_EQ(rows, 11);
 }

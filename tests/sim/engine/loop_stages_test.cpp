@@ -42,7 +42,7 @@ struct TruthFixture {
 
 TEST(EngineStages, IdealSensorsAndEstimateAreTheTruthBitForBit) {
   const TruthFixture t;
-  SensorSuite sensors(SensorsConfig{}, 7);
+  SensorSuite sensors(SensorsConfig{}, 7, 0.5);
   Measurement m;
   sensors.Sample(t.Sample(), m);
   IdealAttitude(t.Sample(), m);
@@ -54,8 +54,11 @@ TEST(EngineStages, IdealSensorsAndEstimateAreTheTruthBitForBit) {
   // The rate relative to O: w_BI − R_BO w_OI_O (docs/conventions.md "Frames").
   EXPECT_EQ(m.w_BO_B_rad_s, Eigen::Vector3d(t.w - t.R_BO * t.w_OI_O));
   // The registries build nothing for ideal sensors and exact attitude knowledge.
-  for (const SensorEntry& e : kSensors) EXPECT_EQ(e.make(SensorsConfig{}, 7), nullptr) << e.name;
-  for (const EstimatorEntry& e : kEstimators) EXPECT_EQ(e.make(SensorsConfig{}, 7), nullptr) << e.name;
+  for (const SensorEntry& e : kSensors) EXPECT_EQ(e.make(SensorsConfig{}, 7, 0.5), nullptr) << e.name;
+  const SensorsConfig ideal;
+  const Eigen::Vector3d B_I(1, 0, 0);
+  const EstimatorContext context{ideal, 7, 0.5, &B_I, true, nullptr, Eigen::Quaterniond::Identity()};
+  for (const EstimatorEntry& e : kEstimators) EXPECT_EQ(e.make(context), nullptr) << e.name;
 }
 
 TEST(EngineStages, AConfiguredMagnetometerStageReadsLikeTheModelWithItsOwnStream) {
@@ -64,7 +67,7 @@ TEST(EngineStages, AConfiguredMagnetometerStageReadsLikeTheModelWithItsOwnStream
   c.magnetometer.noise_T = 50e-9;
   c.magnetometer.bias_T = {10e-9, 0, -5e-9};
   c.magnetometer.rod_coupling_T_per_Am2 = {2e-9, 0, 0, 0, 3e-9, 0, 0, 0, 4e-9};
-  SensorSuite sensors(c, 42);
+  SensorSuite sensors(c, 42, 0.5);
   Measurement m;
   sensors.Sample(t.Sample(), m);
   // Independent: the sensor model with a stream of the same (seed, name).
@@ -77,7 +80,8 @@ TEST(EngineStages, TruthPlusNoiseEstimatorPerturbsTheAnglesOnly) {
   const TruthFixture t;
   SensorsConfig c;
   c.attitude.noise_rad = 0.01 * kDegToRad;
-  const auto estimator = kEstimators[0].make(c, 3);
+  const Eigen::Vector3d B_I(1, 0, 0);
+  const auto estimator = kEstimators[0].make({c, 3, 0.5, &B_I, true, nullptr, Eigen::Quaterniond::Identity()});
   ASSERT_NE(estimator, nullptr);
   Measurement m;
   m.w_BI_B_rad_s = t.w;
@@ -108,7 +112,7 @@ TEST(EngineStages, TheOnboardFieldIsTheModelRotatedWithTheEstimateOrTheReading) 
   const Eigen::Vector3d B_model_I(1e-5, 2e-5, -3e-5);
   for (const OnboardField field : {OnboardField::kModel, OnboardField::kMagnetometer, OnboardField::kNone}) {
     Loop L;
-    L.sensors = std::make_unique<SensorSuite>(SensorsConfig{}, 0);
+    L.sensors = std::make_unique<SensorSuite>(SensorsConfig{}, 0, 0.5);
     auto law = std::make_unique<RecordingLaw>();
     RecordingLaw& recorder = *law;
     L.law = std::move(law);
