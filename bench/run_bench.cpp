@@ -7,6 +7,7 @@
 //   BM_PaperManeuver/2   the same, but into the directory of the previous iteration: replacing
 //                        old logs makes the kernel free their pages inside the timed rename
 // The logging overhead is the ratio of the medians of /1 and /0.
+//   BM_DeterminationMekf24h  configs/determination_mekf.yaml for 24 h at 1 Hz, logging off (below)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -117,5 +118,23 @@ void BM_FormatLogValues(benchmark::State& state) {
                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FormatLogValues)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// A 24 h on-board determination run: configs/determination_mekf.yaml (three loops — ideal, dipole,
+// igrf — each with a gyro, a noisy magnetometer, a coarse sun sensor and the MEKF, the Sun and the
+// conical shadow computed every step) at step = control period = 1 s for 86 400 s, logging off.
+// Target: ≤ 1 s per run for the three loops (the median of the repetitions).
+void BM_DeterminationMekf24h(benchmark::State& state) {
+  const magsim::ScenarioConfig c = magsim::LoadScenarioConfig(
+      std::string(MAGSIM_SOURCE_DIR) + "/configs/determination_mekf.yaml", {"duration_s=86400", "output.log_interval_s=0"});
+  for (auto _ : state) {
+    const magsim::RunSummary s = magsim::RunClosedLoop(c);
+    benchmark::DoNotOptimize(s.loops.data());
+  }
+}
+BENCHMARK(BM_DeterminationMekf24h)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "vector_estimators.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/attitude.hpp"
@@ -23,14 +24,21 @@ void WriteAttitudeEstimate(const TruthSample& truth, const Eigen::Quaterniond& q
 ObservationSet::ObservationSet(const EstimatorContext& c)
     : B_reference_I_(c.B_reference_I_T), sun_I_(c.sun_I), sigma_sun_(c.config.attitude.sun_sensor_sigma_rad) {
   const AttitudeKnowledgeConfig& a = c.config.attitude;
-  const double model = c.reference_is_truth ? 0.0 : a.model_error_sigma_rad;
-  sigma_magnetometer_ = std::sqrt(a.magnetometer_sigma_rad * a.magnetometer_sigma_rad + model * model);
-  sun_first_ = sigma_sun_ < sigma_magnetometer_;
+  model_sigma_ = c.reference_is_truth ? 0.0 : a.model_error_sigma_rad;
+  noise_T_ = a.magnetometer_sigma_from_noise ? c.config.magnetometer.noise_T : 0.0;
+  sigma_magnetometer_ = std::hypot(a.magnetometer_sigma_rad, model_sigma_);
+  // TRIAD follows the sun sensor when it is the more accurate (with from_noise: a typical 30 µT field).
+  sun_first_ = sigma_sun_ < (noise_T_ > 0.0 ? std::hypot(noise_T_ / 30e-6, model_sigma_) : sigma_magnetometer_);
 }
 
 int ObservationSet::Collect(const Measurement& m) {
   Eigen::Vector3d b, r;
-  items_[0] = {m.b_meas_B_T, *B_reference_I_, sigma_magnetometer_};
+  double sigma = sigma_magnetometer_;
+  if (noise_T_ > 0.0) {  // capped at the observation's range (π/2) for a reading near zero
+    const double b_T = m.b_meas_B_T.norm();
+    sigma = b_T > 0.0 ? std::min(std::hypot(noise_T_ / b_T, model_sigma_), 1.5) : 1.5;
+  }
+  items_[0] = {m.b_meas_B_T, *B_reference_I_, sigma};
   has_magnetometer_ = NormalisedVectors(items_[0], b, r);
   has_sun_ = false;
   if (sun_I_ && m.sun_valid && m.sun_new) {

@@ -48,6 +48,8 @@ class ObservationSet {
   const Eigen::Vector3d* B_reference_I_;
   const Eigen::Vector3d* sun_I_;
   double sigma_magnetometer_;
+  double model_sigma_;       ///< the model's direction error, in quadrature (0 for an exact model) [rad]
+  double noise_T_;           ///< from_noise: the magnetometer's σ per axis [T]; 0 otherwise
   double sigma_sun_;
   bool sun_first_;
   bool has_magnetometer_{false};

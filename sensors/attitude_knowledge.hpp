@@ -32,6 +32,9 @@ struct AttitudeKnowledgeConfig {   // section `sensors.attitude`
   double noise_rad{0.0};           ///< truth_plus_noise: 1σ per Euler angle [rad]
   // Determination from vectors (triad, quest, mekf).
   double magnetometer_sigma_rad{1.0 * kDegToRad};  ///< 1σ direction error of the magnetometer reading [rad]
+  /// magnetometer_sigma_deg: from_noise — σ = sensors.magnetometer.noise_nT / |reading| at each sample
+  /// (the direction error of white noise σ_B per axis, to first order in σ_B/|B|).
+  bool magnetometer_sigma_from_noise{false};
   double sun_sensor_sigma_rad{1.0 * kDegToRad};    ///< 1σ direction error of the sun sensor reading [rad]
   /// Expected direction error of an on-board model that is not the truth, added in quadrature to the
   /// magnetometer σ of loops whose reference is such a model (0 = none) [rad].
@@ -56,8 +59,10 @@ struct AttitudeKnowledgeConfig {   // section `sensors.attitude`
             .Doc("white Gaussian noise per estimated Euler angle"));
     });
     v.When(DeterminesFromVectors(), "estimator: triad, quest or mekf", [&] {
-      v(Number("magnetometer_sigma_deg", magnetometer_sigma_rad).Unit(units::kDegrees).In(Range::LeftOpen(0, 90))
-            .Doc("1σ direction error the estimator assigns to the magnetometer reading"));
+      v(NumberOrKeyword("magnetometer_sigma_deg", magnetometer_sigma_rad, "from_noise", magnetometer_sigma_from_noise)
+            .Unit(units::kDegrees).In(Range::LeftOpen(0, 90))
+            .Doc("1σ direction error the estimator assigns to the magnetometer reading; from_noise: "
+                 "sensors.magnetometer.noise_nT / |reading| at each sample"));
       v(Number("sun_sensor_sigma_deg", sun_sensor_sigma_rad).Unit(units::kDegrees).In(Range::LeftOpen(0, 90))
             .Doc("1σ direction error the estimator assigns to the sun sensor reading"));
       v(Number("model_error_deg", model_error_sigma_rad).Unit(units::kDegrees).In(Range::Closed(0, 90))

@@ -149,6 +149,10 @@ void ValidateDetermination(const ScenarioConfig& c, const schema::Checker& check
                   "must be 0 (= the control period) or a whole multiple of the control period");
   }
   const EstimatorKind e = c.sensors.attitude.estimator;
+  if (c.sensors.attitude.DeterminesFromVectors() && c.sensors.attitude.magnetometer_sigma_from_noise) {
+    check.Require(c.sensors.magnetometer.noise_T > 0.0, "sensors.attitude.magnetometer_sigma_deg",
+                  "from_noise needs sensors.magnetometer.noise_nT > 0");
+  }
   if (e == EstimatorKind::kTriad || e == EstimatorKind::kQuest) {
     check.Require(c.sensors.sun_sensor.has_value(), "sensors.attitude.estimator",
                   "triad and quest need two vectors: configure sensors.sun_sensor (mekf runs on the magnetometer alone)");

@@ -44,6 +44,8 @@ struct EstimationMetrics {
   AngleStatistics rate;                     ///< |ω_est − ω_true| [rad/s] over the control samples
   long long nees_samples{0};                ///< samples with a covariance
   long long nees_in_band{0};                ///< of those, NEES within the 95 % χ²₃ band
+  double nees_sum{0.0};                     ///< Σ NEES over those samples [-]
+  double NeesMean() const { return nees_samples > 0 ? nees_sum / static_cast<double>(nees_samples) : std::nan(""); }
   double NeesInBandFraction() const {
     return nees_samples > 0 ? static_cast<double>(nees_in_band) / static_cast<double>(nees_samples) : std::nan("");
   }
@@ -79,6 +81,7 @@ class EstimationRecorder {
     e.sigma3_B_rad = 3.0 * P_B_rad2->diagonal().cwiseSqrt();
     e.nees = e.attitude_B_rad.dot(llt.solve(e.attitude_B_rad));
     ++metrics.nees_samples;
+    metrics.nees_sum += e.nees;
     metrics.nees_in_band += (e.nees >= kChi2Dof3Lower95 && e.nees <= kChi2Dof3Upper95);
   }
 

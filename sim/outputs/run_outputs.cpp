@@ -209,6 +209,7 @@ void WriteDeterminationJson(JsonWriter& j, const EstimationMetrics& e) {
   j.Integer("samples", e.whole.samples);
   j.Integer("sunlit_samples", e.sunlit.samples);
   j.Integer("nees_samples", e.nees_samples);
+  j.Number("nees_mean", e.NeesMean());
   j.Number("nees_in_band_fraction", e.NeesInBandFraction());
   j.EndObject();
 }
