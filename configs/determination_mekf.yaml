@@ -64,13 +64,15 @@ sensors:
   # A MEMS-class gyro (chosen): 0.15 °/√h angle random walk, 2 °/h^1.5 rate random walk, a few °/h of
   # initial bias per axis; sampled at the control period.
   gyro: {arw_deg_per_sqrt_h: 0.15, rrw_deg_per_h_1p5: 2, initial_bias_deg_h: [10, -5, 3]}
-  # Coarse cosine heads on the six faces (the default), 1 % of full scale noise; invalid in eclipse.
-  # Earth albedo is not modelled.
-  sun_sensor: {type: coarse, noise_fraction: 0.01}
+  # Coarse cosine heads on the six faces (the default) with a 90° field of view, 0.5 % of full scale
+  # noise, heads below 2 % unused (> 3σ of noise); at least three heads must see the Sun, so the
+  # reading drops out when the Sun lies within ~1° of a face's plane, and in eclipse. Earth albedo is
+  # not modelled.
+  sun_sensor: {type: coarse, fov_deg: 90, noise_fraction: 0.005, detection_threshold: 0.02}
   attitude:
     estimator: mekf
     magnetometer_sigma_deg: from_noise   # 100 nT / |B| at each sample
-    sun_sensor_sigma_deg: 1              # the coarse heads' direction error, about 0.5–1° here
+    sun_sensor_sigma_deg: 1              # the coarse heads' direction error (consistent NEES with 1°)
     gyro_arw_deg_per_sqrt_h: 0.15        # the filter's gyro model = the gyro above
     gyro_rrw_deg_per_h_1p5: 2
     initial_bias_sigma_deg_h: 20
