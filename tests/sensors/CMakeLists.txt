@@ -4,3 +4,4 @@ magsim_add_test(sensors_attitude_knowledge_test attitude_knowledge_test.cpp LIBS
 magsim_add_test(sensors_gyro_test gyro_test.cpp LIBS magsim_sensors)
 magsim_add_test(sensors_sun_sensor_test sun_sensor_test.cpp LIBS magsim_sensors)
 magsim_add_test(sensors_sample_clock_test sample_clock_test.cpp LIBS magsim_sensors)
+magsim_add_test(sensors_stages_test sensor_stages_test.cpp LIBS magsim_sensors)

@@ -19,7 +19,7 @@ Eigen::Matrix3d SomeR_OI() { return R_BO_Nonlinear({0.3, -0.4, 1.2}); }
 TEST(sensors_attitude_knowledge, ZeroNoiseIsTheTruth) {
   RandomStream noise(1, "attitude");
   const Eigen::Matrix3d R_BI = R_BO_Nonlinear({kAngles.x(), kAngles.y(), kAngles.z()}) * SomeR_OI();
-  const AttitudeEstimate e = AttitudeKnowledge({0.0}).Estimate(kAngles, SomeR_OI(), R_BI, noise);
+  const AttitudeEstimate e = AttitudeKnowledge(AttitudeKnowledgeConfig{.noise_rad = 0.0}).Estimate(kAngles, SomeR_OI(), R_BI, noise);
   EXPECT_EQ(e.angles_rad, kAngles);
   EXPECT_EQ(e.R_BI, R_BI);
 }
@@ -27,7 +27,7 @@ TEST(sensors_attitude_knowledge, ZeroNoiseIsTheTruth) {
 TEST(sensors_attitude_knowledge, NoiseStatisticsAndRotation) {
   const double sigma = 0.5 * kDegToRad;
   RandomStream noise(99, "attitude");
-  const AttitudeKnowledge k({sigma});
+  const AttitudeKnowledge k(AttitudeKnowledgeConfig{.noise_rad = sigma});
   constexpr int kN = 20000;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
   for (int i = 0; i < kN; ++i) {
