@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <span>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "control/modes/mode_sequencer.hpp"
 #include "dynamics/actuators.hpp"
 #include "core/attitude.hpp"
+#include "sim/engine/estimation_metrics.hpp"
 
 namespace magsim {
 
@@ -83,6 +85,9 @@ struct LoopMetrics {
   double detumble_time_s{std::nan("")};  ///< end of the first bdot mode; NaN if it never ended or none
   /// Per disturbance source in kDisturbances' order; empty without a surface-force disturbance.
   std::vector<DisturbanceTorqueStats> disturbance_torques;
+  /// The determination error (sim/engine/estimation_metrics.hpp); empty unless the loop determines
+  /// its attitude from vectors.
+  std::optional<EstimationMetrics> estimation;
 };
 
 class MetricsRecorder {

@@ -254,6 +254,26 @@ void WritePenaltyList(JsonWriter& j, const std::vector<std::pair<std::string, Pe
 
 }  // namespace
 
+// The determination error of a loop that estimates its attitude from vectors (estimation_metrics.hpp).
+void WriteDeterminationJson(JsonWriter& j, const EstimationMetrics& e) {
+  j.BeginObject("determination");
+  j.String("definition", "attitude error |δθ| of the on-board estimate against the truth at control samples; "
+                         "sunlit ν ≥ 0.5, eclipse ν < 0.5; NEES band: 95 % of χ² with 3 dof");
+  j.Number("rms_deg", e.whole.Rms_rad() * kRadToDeg);
+  j.Number("max_deg", e.whole.Max_rad() * kRadToDeg);
+  j.Number("sunlit_rms_deg", e.sunlit.Rms_rad() * kRadToDeg);
+  j.Number("sunlit_max_deg", e.sunlit.Max_rad() * kRadToDeg);
+  j.Number("eclipse_rms_deg", e.eclipse.Rms_rad() * kRadToDeg);
+  j.Number("eclipse_max_deg", e.eclipse.Max_rad() * kRadToDeg);
+  j.Number("rate_error_rms_deg_s", e.rate.Rms_rad() * kRadToDeg);
+  j.Integer("samples", e.whole.samples);
+  j.Integer("sunlit_samples", e.sunlit.samples);
+  j.Integer("nees_samples", e.nees_samples);
+  j.Number("nees_mean", e.NeesMean());
+  j.Number("nees_in_band_fraction", e.NeesInBandFraction());
+  j.EndObject();
+}
+
 void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream& out) {
   JsonWriter j(out);
   j.BeginObject();
@@ -319,6 +339,7 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
       }
       j.EndArray();
     }
+    if (L.estimation) WriteDeterminationJson(j, *L.estimation);
     j.EndObject();
   }
   j.EndArray();
@@ -359,7 +380,13 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
   for (const ModeEffort& e : modes) {
     for (const char* column : kModeEffortCsvColumns) out << ',' << e.mode << '_' << column;
   }
-  out << '\n';
+  // The determination columns only when the loops determine their attitude (the choice is per run).
+  const bool determination = !s.loops.empty() && s.loops.front().estimation.has_value();
+  if (determination) {
+    out << ",determination_rms_deg,determination_max_deg,sunlit_rms_deg,sunlit_max_deg,eclipse_rms_deg,"
+           "eclipse_max_deg,rate_error_rms_deg_s,nees_in_band_fraction";
+  }
+  out << "\n";
   for (const LoopMetrics& L : s.loops) {
     std::vector<CsvCell> row = {L.name, L.status, L.converged ? "true" : "false"};
     for (double v : Degrees(L.final_attitude_rad)) row.emplace_back(v);  // empty for a stopped loop
@@ -371,6 +398,14 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
     for (double v : SettleValues(L)) row.emplace_back(v);
     for (const ModeEffort& e : L.mode_efforts) {
       for (double v : ModeEffortValues(e)) row.emplace_back(v);
+    }
+    if (determination && L.estimation) {
+      const EstimationMetrics& e = *L.estimation;
+      for (double v : {e.whole.Rms_rad(), e.whole.Max_rad(), e.sunlit.Rms_rad(), e.sunlit.Max_rad(), e.eclipse.Rms_rad(),
+                       e.eclipse.Max_rad(), e.rate.Rms_rad()}) {
+        row.emplace_back(v * kRadToDeg);  // empty when NaN (no sample in that set)
+      }
+      row.emplace_back(e.NeesInBandFraction());
     }
     out << CsvLine(row);
   }
