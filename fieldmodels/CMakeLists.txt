@@ -5,6 +5,7 @@ add_library(magsim_fieldmodels
   spherical_harmonic.cpp
   field_model.cpp
   frames.cpp
+  point_fields.cpp
   simplified_dipole.cpp
 )
 target_include_directories(magsim_fieldmodels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -13,11 +13,14 @@ constexpr double kE2 = kWgs84Flattening * (2.0 - kWgs84Flattening);  // first ec
 }  // namespace
 
 Eigen::Vector3d GeodeticToEcef(const GeodeticPosition& p) {
-  const double sl = std::sin(p.latitude_rad), cl = std::cos(p.latitude_rad);
+  return GeodeticToEcef(SinCos::Of(p.latitude_rad), SinCos::Of(p.longitude_rad), p.height_m);
+}
+
+Eigen::Vector3d GeodeticToEcef(SinCos latitude, SinCos longitude, double height_m) {
+  const double sl = latitude.sin, cl = latitude.cos;
   const double prime_vertical = kA / std::sqrt(1.0 - kE2 * sl * sl);
-  const double rho = (prime_vertical + p.height_m) * cl;
-  return {rho * std::cos(p.longitude_rad), rho * std::sin(p.longitude_rad),
-          (prime_vertical * (1.0 - kE2) + p.height_m) * sl};
+  const double rho = (prime_vertical + height_m) * cl;
+  return {rho * longitude.cos, rho * longitude.sin, (prime_vertical * (1.0 - kE2) + height_m) * sl};
 }
 
 GeodeticPosition EcefToGeodetic(const Eigen::Vector3d& r) {
@@ -51,17 +54,22 @@ GeodeticPosition EcefToGeodetic(const Eigen::Vector3d& r) {
 }
 
 Eigen::Vector3d GeocentricToEcef(const GeocentricPosition& p) {
-  const double cl = std::cos(p.latitude_rad);
-  return {p.radius_m * cl * std::cos(p.longitude_rad), p.radius_m * cl * std::sin(p.longitude_rad),
-          p.radius_m * std::sin(p.latitude_rad)};
+  return GeocentricToEcef(SinCos::Of(p.latitude_rad), SinCos::Of(p.longitude_rad), p.radius_m);
+}
+
+Eigen::Vector3d GeocentricToEcef(SinCos latitude, SinCos longitude, double radius_m) {
+  const double cl = latitude.cos;
+  return {radius_m * cl * longitude.cos, radius_m * cl * longitude.sin, radius_m * latitude.sin};
 }
 
 GeocentricPosition EcefToGeocentric(const Eigen::Vector3d& r) {
   return {std::atan2(r.z(), std::hypot(r.x(), r.y())), std::atan2(r.y(), r.x()), r.norm()};
 }
 
-Eigen::Matrix3d R_NE(double lat, double lon) {
-  const double sl = std::sin(lat), cl = std::cos(lat), so = std::sin(lon), co = std::cos(lon);
+Eigen::Matrix3d R_NE(double lat, double lon) { return R_NE(SinCos::Of(lat), SinCos::Of(lon)); }
+
+Eigen::Matrix3d R_NE(SinCos latitude, SinCos longitude) {
+  const double sl = latitude.sin, cl = latitude.cos, so = longitude.sin, co = longitude.cos;
   Eigen::Matrix3d R;
   R << -sl * co, -sl * so, cl,  // north
       -so, co, 0.0,             // east

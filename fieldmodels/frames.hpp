@@ -3,6 +3,8 @@
 /// and ECEF ↔ inertial (I) by one rotation about z by GMST (paper Eq. 19; precession, nutation and
 /// polar motion are neglected, as the papers do).
 /// Rotation notation: R_AB maps B-coordinates to A-coordinates (v_A = R_AB · v_B).
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "spherical_harmonic.hpp"
@@ -21,16 +23,27 @@ struct GeocentricPosition {
   double radius_m{0.0};       ///< distance from the Earth's centre [m]
 };
 
+/// The sine and cosine of one angle, computed once where a position and a rotation both need them
+/// (the overloads below give the same bits as the ones taking angles).
+struct SinCos {
+  double sin{0.0};  ///< [-]
+  double cos{1.0};  ///< [-]
+  static SinCos Of(double angle_rad) { return {std::sin(angle_rad), std::cos(angle_rad)}; }
+};
+
 Eigen::Vector3d GeodeticToEcef(const GeodeticPosition& p);
+Eigen::Vector3d GeodeticToEcef(SinCos latitude, SinCos longitude, double height_m);
 /// Exact inverse (iterated to machine precision; valid from the centre's neighbourhood to deep space).
 GeodeticPosition EcefToGeodetic(const Eigen::Vector3d& r_E_m);
 
 Eigen::Vector3d GeocentricToEcef(const GeocentricPosition& p);
+Eigen::Vector3d GeocentricToEcef(SinCos latitude, SinCos longitude, double radius_m);
 GeocentricPosition EcefToGeocentric(const Eigen::Vector3d& r_E_m);
 
 /// R_NE: ECEF → NED whose down axis is −(normal) of the ellipsoid at geodetic latitude/longitude.
 /// With the geocentric latitude it gives the geocentric NED frame (down = −r̂).
 Eigen::Matrix3d R_NE(double latitude_rad, double longitude_rad);
+Eigen::Matrix3d R_NE(SinCos latitude, SinCos longitude);
 
 /// R_IE: ECEF → inertial for Greenwich sidereal angle `gmst_rad` (v_I = R_IE · v_E).
 Eigen::Matrix3d R_IE(double gmst_rad);

@@ -157,6 +157,8 @@ void RowSweep(const SphericalHarmonicField::Tables& tb, const double* x, const d
 }
 
 // The six sums of one order m ≥ 1 over n = m..N (ColumnSweep); with kWithG0 (m = 1) also G0.
+// Every sum starts from 0.0 and every product is associated as in RowSweep (0.0 + x is not folded
+// to x, since it turns −0 into +0), so that the batch equals the single-point evaluation bit for bit.
 template <int W, int N, bool kWithG0>
 inline void OrderSums(const SphericalHarmonicField::Tables& tb, int m, const double* cos_theta,
                       const double (*pw)[W], double* Gn, double* Hn, double* Gt, double* Ht, double* Gc, double* Hc,
@@ -169,12 +171,12 @@ inline void OrderSums(const SphericalHarmonicField::Tables& tb, int m, const dou
     const double q = tb.q_nn[m];
     for (int l = 0; l < W; ++l) {
       const double wq = pw[m][l] * q;
-      Gn[l] = wq * tb.g_n[k];
-      Hn[l] = wq * tb.h_n[k];
-      Gt[l] = wq * tb.g[k];
-      Ht[l] = wq * tb.h[k];
+      Gn[l] = 0.0 + wq * tb.g_n[k];
+      Hn[l] = 0.0 + wq * tb.h_n[k];
+      Gt[l] = 0.0 + wq * tb.g[k];
+      Ht[l] = 0.0 + wq * tb.h[k];
       Gc[l] = Hc[l] = 0.0;
-      if constexpr (kWithG0) G0[l] += wq * tb.k_g0[m];
+      if constexpr (kWithG0) G0[l] += pw[m][l] * tb.k_g0[m] * q;
       Q1[l] = q;
       Q2[l] = 0.0;
     }
@@ -195,15 +197,16 @@ inline void OrderSums(const SphericalHarmonicField::Tables& tb, int m, const dou
       Ht[l] += wq * h;
       Gc[l] += wq1 * gc;
       Hc[l] += wq1 * hc;
-      if constexpr (kWithG0) G0[l] += wq * tb.k_g0[n];
+      if constexpr (kWithG0) G0[l] += pw[n][l] * tb.k_g0[n] * q;
     }
   }
 }
 
-// Column sweep, used for batches (W = 8 points vectorised across lanes): the same sums as RowSweep,
+// Column sweep, used for batches (kBatchLanes points vectorised across lanes): the same sums as RowSweep,
 // but order by order (m outer, n inner), so the six sums of an order stay in registers instead of
 // being loaded and stored once per term; the recursion's dependency chain is hidden by the W lanes.
-// Q_n^1 of the m = 1 column also feeds the m = 0 part of B_θ (G0).
+// Q_n^1 of the m = 1 column also feeds the m = 0 part of B_θ (G0), which is complete before the
+// first order's B_θ term is subtracted, as in RowSweep.
 template <int W, int N>
 void ColumnSweep(const SphericalHarmonicField::Tables& tb, const double* x, const double* y, const double* z,
                  LaneField<W>& out) {
@@ -220,24 +223,25 @@ void ColumnSweep(const SphericalHarmonicField::Tables& tb, const double* x, cons
     B_r[l] = B_t[l] = B_p[l] = G0[l] = S[l] = 0.0;
     C[l] = 1.0;
   }
-  // m = 0: only B_r (B_φ has a factor m; B_θ comes from G0).
+  // m = 0: only B_r (B_φ has a factor m; B_θ comes from G0), as Σ n ρ Q g + Σ ρ Q g like RowSweep.
   {
-    double Q1[W], Q2[W], Gr[W];
+    double Q1[W], Q2[W], Gn0[W], Gt0[W];
     for (int l = 0; l < W; ++l) {
       Q1[l] = 1.0;  // Q_0^0
-      Q2[l] = Gr[l] = 0.0;
+      Q2[l] = Gn0[l] = Gt0[l] = 0.0;
     }
     for (int n = 1; n <= N; ++n) {
       const int k = n * kS;
-      const double g_np1 = tb.g_n[k] + tb.g[k];  // (n + 1) g_n^0
       for (int l = 0; l < W; ++l) {
         const double q = tb.alpha[k] * out.cos_theta[l] * Q1[l] - tb.beta[k] * Q2[l];
         Q2[l] = Q1[l];
         Q1[l] = q;
-        Gr[l] += pw[n][l] * q * g_np1;
+        const double wq = pw[n][l] * q;
+        Gn0[l] += wq * tb.g_n[k];
+        Gt0[l] += wq * tb.g[k];
       }
     }
-    for (int l = 0; l < W; ++l) B_r[l] = Gr[l];
+    for (int l = 0; l < W; ++l) B_r[l] = Gn0[l] + Gt0[l];
   }
   for (int m = 1; m <= N; ++m) {
     double D[W], E[W];
@@ -251,6 +255,7 @@ void ColumnSweep(const SphericalHarmonicField::Tables& tb, const double* x, cons
     double Gn[W], Hn[W], Gt[W], Ht[W], Gc[W], Hc[W];
     if (m == 1) {
       OrderSums<W, N, true>(tb, m, out.cos_theta, pw, Gn, Hn, Gt, Ht, Gc, Hc, G0);
+      for (int l = 0; l < W; ++l) B_t[l] = out.sin_theta[l] * G0[l];
     } else {
       OrderSums<W, N, false>(tb, m, out.cos_theta, pw, Gn, Hn, Gt, Ht, Gc, Hc, G0);
     }
@@ -263,7 +268,7 @@ void ColumnSweep(const SphericalHarmonicField::Tables& tb, const double* x, cons
   }
   for (int l = 0; l < W; ++l) {
     out.B_r[l] = B_r[l];
-    out.B_theta[l] = B_t[l] + out.sin_theta[l] * G0[l];
+    out.B_theta[l] = B_t[l];
     out.B_phi[l] = B_p[l];
   }
 }

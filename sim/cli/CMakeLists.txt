@@ -2,6 +2,7 @@
 # dispatches to them and to the study and mc subcommands.
 add_library(magsim_cli
   field_command.cpp
+  field_request.cpp
   orbit_command.cpp
   run_command.cpp
   reference_command.cpp

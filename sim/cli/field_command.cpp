@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/constants.hpp"
@@ -17,6 +18,8 @@
 #include "sim/io/general_format.hpp"
 #include "sim/io/interrupt.hpp"
 #include "environment/truncation_error.hpp"
+#include "fieldmodels/point_fields.hpp"
+#include "sim/cli/field_request.hpp"
 
 namespace magsim {
 namespace {
@@ -48,13 +51,14 @@ std::vector<std::string> SplitCsv(const std::string& line) {
 }
 
 /// The input header, which is also the output's first four columns.
-std::string InputHeader(bool geodetic) {
-  return geodetic ? "decimal_year,latitude_deg,longitude_deg,altitude_km" : "decimal_year,latitude_deg,longitude_deg,radius_km";
+std::string InputHeader(PointCoordinates coords) {
+  return std::string("decimal_year,latitude_deg,longitude_deg,") + HeightColumnName(coords);
 }
 
-std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodetic) {
-  const std::string expected = InputHeader(geodetic);
+std::vector<Row> ReadRows(std::istream& in, const std::string& name, PointCoordinates coords) {
+  const std::string expected = InputHeader(coords);
   const std::vector<std::string> column_names = SplitCsv(expected);
+  const auto rules = PointColumnRules(coords);
   std::string line;
   int line_number = 0;
   bool have_header = false;
@@ -70,7 +74,7 @@ std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodet
       for (std::size_t i = 0; i < cells.size(); ++i) header += (i ? "," : "") + cells[i];
       if (header != expected) {
         fail("header " + QuoteForMessage(header) + " does not match the expected \"" + expected + "\" for --coords " +
-             (geodetic ? "geodetic" : "geocentric"));
+             (coords == PointCoordinates::kGeodetic ? "geodetic" : "geocentric"));
       }
       have_header = true;
       continue;
@@ -84,16 +88,12 @@ std::vector<Row> ReadRows(std::istream& in, const std::string& name, bool geodet
         fail(column_names[i] + " = " + QuoteForMessage(c) + ": not a finite number");
       }
     }
-    const auto within = [&](int i, double lo, double hi, const std::string& unit) {
-      if (!(v[i] >= lo && v[i] <= hi)) {
-        fail(column_names[i] + " = " + ClipForMessage(cells[i]) + ": must be within [" + FormatDouble(lo) + ", " +
-             FormatDouble(hi) + "]" + unit);
+    // The checked columns: year, latitude, height or radius (the longitude only has to be finite).
+    for (const auto& [column, rule] : {std::pair{0, rules[0]}, {1, rules[1]}, {3, rules[2]}}) {
+      if (!(v[column] >= rule.min && v[column] <= rule.max)) {
+        fail(column_names[column] + " = " + ClipForMessage(cells[column]) + ": " + RangeRule(rule));
       }
-    };
-    within(0, kMinFieldYear, kMaxFieldYear, "");
-    within(1, -90.0, 90.0, "");
-    if (geodetic) within(3, kMinFieldAltitude_km, kMaxFieldAltitude_km, " km (height above the WGS-84 ellipsoid)");
-    if (!geodetic) within(3, kMinFieldRadius_km, kMaxFieldRadius_km, " km (distance from the Earth's centre)");
+    }
     rows.push_back({Trim(line), line_number, v[0], v[1], v[2], v[3]});
   }
   if (in.bad()) fail("read error");
@@ -126,74 +126,55 @@ void WriteOutput(const std::string& path, const std::function<void(std::ostream&
 
 void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::string& input_name,
                      std::ostream& out) {
-  if (o.coords != "geodetic" && o.coords != "geocentric") {
-    throw InputError("--coords " + o.coords + ": must be geodetic or geocentric");
-  }
-  if (o.degree != 0 && !o.kind.empty()) throw InputError("--degree and --kind are mutually exclusive");
-  const bool geodetic = o.coords == "geodetic";
-  const FieldKind kind = o.degree != 0 ? FieldKind::kDegree
-                         : o.kind.empty() ? FieldKind::kReference
-                                          : ParseFieldKind(o.kind, "--kind");
-  if (kind == FieldKind::kReference && !o.kind.empty()) {
-    throw InputError("--kind reference: omit --kind to use the full reference model");
-  }
-  if (kind == FieldKind::kDegree && o.degree < 1) throw InputError("--degree " + std::to_string(o.degree) + ": must be ≥ 1");
-  const std::shared_ptr<const CoefficientModel> model = LoadModelFlag(o.model, o.data_dir);
-  const std::string truncation_flag = kind == FieldKind::kDegree ? "--degree " + std::to_string(o.degree)
-                                                                  : "--kind " + ClipForMessage(o.kind);
-  const int degree = [&] {
-    try {
-      return TruncationDegree(kind, o.degree, model->max_degree());
-    } catch (const InputError& e) {
-      throw InputError(truncation_flag + ": " + e.what() + " (" + model->source_path() + ")");
-    }
-  }();
-  GeomagneticField field(model, kind, degree,
-                         o.allow_outside_validity ? ValidityPolicy::kWarnAndExtrapolate : ValidityPolicy::kReject);
-  const std::vector<Row> rows = ReadRows(in, input_name, geodetic);
+  const PointCoordinates coords = ParsePointCoordinates(o.coords, kCommandLineArguments);
+  GeomagneticField field = MakeRequestedField({o.model, o.degree, o.kind, o.data_dir, o.allow_outside_validity},
+                                              kCommandLineArguments);
+  const std::vector<Row> rows = ReadRows(in, input_name, coords);
   // A year outside the model's validity window is bad input too: reject it before any output.
-  auto set_year = [&](const Row& row) {
-    try {
-      field.SetDecimalYear(row.year);
-    } catch (const InputError& e) {
-      // Name the row: the year came from it.
-      throw InputError(input_name + ":" + std::to_string(row.line) + ": decimal_year = " + FormatDouble(row.year) +
-                       ": " + e.what() + " (pass --allow-outside-validity to extrapolate)");
-    }
-  };
   if (!o.allow_outside_validity) {
     for (const Row& row : rows) {
-      if (!field.model().IsValidAt(row.year)) set_year(row);
+      if (field.model().IsValidAt(row.year)) continue;
+      try {
+        field.SetDecimalYear(row.year);
+      } catch (const InputError& e) {
+        // Name the row: the year came from it.
+        throw InputError(input_name + ":" + std::to_string(row.line) + ": decimal_year = " + FormatDouble(row.year) +
+                         ": " + OutsideValidityRule(e.what(), kCommandLineArguments));
+      }
     }
   }
 
-  out << InputHeader(geodetic) << ",north_nT,east_nT,down_nT,horizontal_nT,total_nT,inclination_deg,declination_deg\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& row = rows[i];
-    set_year(row);
-    const double lat = row.lat_deg * kDegToRad, lon = row.lon_deg * kDegToRad;
-    Eigen::Vector3d r_E;
-    if (geodetic) {
-      r_E = GeodeticToEcef({lat, lon, row.height_or_radius_km * 1000.0});
-    } else {
-      r_E = GeocentricToEcef({lat, lon, row.height_or_radius_km * 1000.0});
-    }
-    const Eigen::Vector3d B_N = R_NE(lat, lon) * field.FieldEcef(r_E);
-    const MagneticElements e = ElementsFromNed(B_N);
-    const double values[] = {B_N.x() * kNanoteslaPerTesla, B_N.y() * kNanoteslaPerTesla, B_N.z() * kNanoteslaPerTesla,
-                             e.horizontal_T * kNanoteslaPerTesla, e.total_T * kNanoteslaPerTesla,
-                             e.inclination_rad * kRadToDeg,       e.declination_rad * kRadToDeg};
-    // The ranges above and the readers' coefficient bounds make this unreachable; if it is reached
-    // anyway, no number is better than a nan in the output.
-    for (double v : values) {
-      if (!std::isfinite(v)) {
-        throw InputError(input_name + ":" + std::to_string(row.line) + ": the field is not finite at this point");
-      }
-    }
-    out << row.text;
-    for (double v : values) out << ',' << FormatDouble(v);
-    out << '\n';
+  out << InputHeader(coords) << ",north_nT,east_nT,down_nT,horizontal_nT,total_nT,inclination_deg,declination_deg\n";
+  std::vector<double> columns[4];
+  for (auto& c : columns) c.reserve(rows.size());
+  for (const Row& row : rows) {
+    columns[0].push_back(row.year);
+    columns[1].push_back(row.lat_deg);
+    columns[2].push_back(row.lon_deg);
+    columns[3].push_back(row.height_or_radius_km);
   }
+  const auto column = [&](int i) { return StridedDoubles{reinterpret_cast<const char*>(columns[i].data())}; };
+  const FieldPoints points{coords, rows.size(), column(0), column(1), column(2), column(3)};
+  FieldAtPoints(field, points, [&](const PointFieldBlock& block) {
+    for (std::size_t k = 0; k < block.B_N_T.size(); ++k) {
+      const Row& row = rows[block.first + k];
+      const Eigen::Vector3d& B_N = block.B_N_T[k];
+      const MagneticElements e = ElementsFromNed(B_N);
+      const double values[] = {B_N.x() * kNanoteslaPerTesla, B_N.y() * kNanoteslaPerTesla, B_N.z() * kNanoteslaPerTesla,
+                               e.horizontal_T * kNanoteslaPerTesla, e.total_T * kNanoteslaPerTesla,
+                               e.inclination_rad * kRadToDeg,       e.declination_rad * kRadToDeg};
+      // The ranges above and the readers' coefficient bounds make this unreachable; if it is reached
+      // anyway, no number is better than a nan in the output.
+      for (double v : values) {
+        if (!std::isfinite(v)) {
+          throw InputError(input_name + ":" + std::to_string(row.line) + ": the field is not finite at this point");
+        }
+      }
+      out << row.text;
+      for (double v : values) out << ',' << FormatDouble(v);
+      out << '\n';
+    }
+  });
 }
 
 int RunRecommendDegree(const RecommendDegreeOptions& o, std::ostream& out) {

@@ -2,7 +2,12 @@
 // curl-free outside the sources, a pure dipole falls as r⁻³, the field is continuous through the
 // poles (no 1/sin θ left), and longitude is periodic. Also the ECEF orientation of the axial dipole
 // and batch = single-point evaluation.
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <utility>
 #include <random>
 #include <vector>
 
@@ -222,18 +227,32 @@ TEST(FieldPhysics, AxialDipoleVectorsInEcef) {
   EXPECT_NEAR(B.z(), 0.0, kTol_T);
 }
 
-TEST(FieldPhysics, BatchEqualsSinglePointEvaluation) {
-  // Truth: invariant (the batch paths compute the same function as FieldEcef). Sizes that are not a
-  // multiple of any lane width, points including the axis. The batch may vectorise and reassociate,
-  // so equality is to 1e-14 |B| (~50 ulp), not bitwise.
-  for (int degree : {1, 2, 5, 13}) {
-    const SphericalHarmonicField field(Igrf14()->At(2023.7), degree);
+TEST(FieldPhysics, BatchEqualsSinglePointEvaluationBitForBit) {
+  // Truth: invariant (the batch paths compute the same function as FieldEcef, term by term in the
+  // same order, so `magsim field` and the Python module, which evaluate in batches, print what the
+  // single-point evaluation gives). Sizes that are not a multiple of the lane width; points on the
+  // axis (both poles), in the equatorial plane with z = +0 and z = −0, on the x and y axes, and
+  // random LEO points; every degree and the centred dipole (zero coefficients, exactly zero B_φ).
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  GaussCoefficients centered = Igrf14()->At(2023.7);
+  for (int n = 1; n <= centered.degree; ++n) {
+    for (int m = 0; m <= n; ++m) {
+      if (n > 1 || m > 0) centered.g_nT[TriangularIndex(n, m)] = centered.h_nT[TriangularIndex(n, m)] = 0.0;
+    }
+  }
+  std::vector<std::pair<GaussCoefficients, int>> cases{{centered, 1}, {centered, 13}};
+  for (int degree = 1; degree <= 13; ++degree) cases.emplace_back(Igrf14()->At(2023.7), degree);
+  for (const auto& [coefficients, degree] : cases) {
+    const SphericalHarmonicField field(coefficients, degree);
     std::mt19937 rng(100u + degree);
     for (std::size_t count : {std::size_t{1}, std::size_t{3}, std::size_t{8}, std::size_t{17}, std::size_t{64},
                               std::size_t{101}}) {
       std::vector<Eigen::Vector3d> r(count), B(count);
       for (auto& p : r) p = DrawLeo(rng);
-      r[0] = Eigen::Vector3d(0.0, 0.0, 7000e3);
+      const Eigen::Vector3d special[] = {{0.0, 0.0, 7000e3}, {0.0, 0.0, -7000e3}, {7000e3, 0.0, 0.0},
+                                         {0.0, -7000e3, 0.0}, {5000e3, 5000e3, -0.0}, {-4000e3, 6000e3, 0.0},
+                                         {-7000e3, -0.0, -0.0}};
+      for (std::size_t i = 0; i < std::min(count, std::size(special)); ++i) r[i] = special[i];
       field.FieldEcefBatch(r, B);
       std::vector<double> x(count), y(count), z(count), bx(count), by(count), bz(count);
       for (std::size_t i = 0; i < count; ++i) {
@@ -244,9 +263,13 @@ TEST(FieldPhysics, BatchEqualsSinglePointEvaluation) {
       field.FieldEcefBatch(count, x.data(), y.data(), z.data(), bx.data(), by.data(), bz.data());
       for (std::size_t i = 0; i < count; ++i) {
         const Eigen::Vector3d single = field.FieldEcef(r[i]);
-        EXPECT_LE((B[i] - single).norm(), 1e-14 * single.norm()) << "degree " << degree << " i " << i;
-        EXPECT_LE((Eigen::Vector3d(bx[i], by[i], bz[i]) - single).norm(), 1e-14 * single.norm())
-            << "degree " << degree << " i " << i;
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_EQ(bits(B[i][k]), bits(single[k])) << "degree " << degree << " i " << i << " axis " << k << ": "
+                                                    << B[i][k] << " vs " << single[k];
+        }
+        EXPECT_EQ(bits(bx[i]), bits(single.x())) << "degree " << degree << " i " << i;
+        EXPECT_EQ(bits(by[i]), bits(single.y())) << "degree " << degree << " i " << i;
+        EXPECT_EQ(bits(bz[i]), bits(single.z())) << "degree " << degree << " i " << i;
       }
     }
   }
