@@ -36,9 +36,21 @@ std::string FindIgnoringCase(const fs::path& dir, const std::string& file_name) 
   return "";
 }
 
+std::mutex g_installed_mutex;
+std::string g_installed_data_dir;  // SetInstalledDataDir; empty: relative to the executable
+
 }  // namespace
 
+void SetInstalledDataDir(std::string dir) {
+  std::lock_guard lock(g_installed_mutex);
+  g_installed_data_dir = fs::path(std::move(dir)).lexically_normal().string();
+}
+
 std::string InstalledDataDir() {
+  {
+    std::lock_guard lock(g_installed_mutex);
+    if (!g_installed_data_dir.empty()) return g_installed_data_dir;
+  }
   // Found from the running executable, not from a configured prefix, so that a relocated
   // installation (the whole prefix moved or copied elsewhere) still finds its data.
   std::error_code ec;

@@ -3,7 +3,7 @@
 ///
 /// Search order for a name: `--data-dir` (the explicit argument), then $MAGSIM_DATA_DIR, then the
 /// installed data directory `<dir of the executable>/../share/magsim/data` (where `cmake --install`
-/// puts them), then `<repo>/data` (the files the repository ships, data/README.md).
+/// puts them; for the Python module `<module dir>/../../../../share/magsim/data`), then `<repo>/data` (the files the repository ships, data/README.md).
 /// In each directory the file is looked for as `igrf/NAME.SHC`, `wmm/NAME.COF`, `NAME.SHC`, `NAME.COF`
 /// (names compare case-insensitively).
 #include <memory>
@@ -15,8 +15,14 @@
 namespace magsim {
 
 /// `<dir of the running executable>/../share/magsim/data`, normalised ("" if the executable's
-/// path cannot be read). It need not exist.
+/// path cannot be read), or the directory SetInstalledDataDir named. It need not exist.
 std::string InstalledDataDir();
+
+/// For magsim loaded as a library into another program (the Python module inside python3, whose
+/// executable is not magsim's): the data directory of the installation the library belongs to,
+/// found by the library relative to its own file. Replaces the executable-relative directory;
+/// called once, before any model is loaded.
+void SetInstalledDataDir(std::string dir);
 
 /// The directories searched, in order; `explicit_dir` may be empty.
 std::vector<std::string> DataSearchPath(const std::string& explicit_dir);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -127,8 +128,10 @@ void WriteOutput(const std::string& path, const std::function<void(std::ostream&
 void RunFieldCommand(const FieldCommandOptions& o, std::istream& in, const std::string& input_name,
                      std::ostream& out) {
   const PointCoordinates coords = ParsePointCoordinates(o.coords, kCommandLineArguments);
-  GeomagneticField field = MakeRequestedField({o.model, o.degree, o.kind, o.data_dir, o.allow_outside_validity},
-                                              kCommandLineArguments);
+  // `--degree 0` has always meant "not given" (the full model), as the option's default.
+  const std::optional<int> degree = o.degree != 0 ? std::optional<int>(o.degree) : std::nullopt;
+  GeomagneticField field =
+      MakeRequestedField({o.model, degree, o.kind, o.data_dir, o.allow_outside_validity}, kCommandLineArguments);
   const std::vector<Row> rows = ReadRows(in, input_name, coords);
   // A year outside the model's validity window is bad input too: reject it before any output.
   if (!o.allow_outside_validity) {

@@ -8,17 +8,6 @@
 
 namespace magsim {
 
-std::string ArgumentStyle::Name(std::string_view snake_name) const {
-  if (!command_line) return std::string(snake_name);
-  std::string flag = "--";
-  for (const char c : snake_name) flag += c == '_' ? '-' : c;
-  return flag;
-}
-
-std::string ArgumentStyle::With(std::string_view snake_name, std::string_view value) const {
-  return Name(snake_name) + (command_line ? " " : "=") + ClipForMessage(value);
-}
-
 PointCoordinates ParsePointCoordinates(const std::string& text, const ArgumentStyle& style) {
   if (text == "geodetic") return PointCoordinates::kGeodetic;
   if (text == "geocentric") return PointCoordinates::kGeocentric;
@@ -26,17 +15,18 @@ PointCoordinates ParsePointCoordinates(const std::string& text, const ArgumentSt
 }
 
 GeomagneticField MakeRequestedField(const FieldRequest& r, const ArgumentStyle& style) {
-  if (r.degree != 0 && !r.kind.empty()) {
+  if (r.degree && !r.kind.empty()) {
     throw InputError(style.Name("degree") + " and " + style.Name("kind") + " are mutually exclusive");
   }
-  const FieldKind kind = r.degree != 0 ? FieldKind::kDegree
+  const FieldKind kind = r.degree ? FieldKind::kDegree
                          : r.kind.empty() ? FieldKind::kReference
                                           : ParseFieldKind(r.kind, style.Name("kind"));
   if (kind == FieldKind::kReference && !r.kind.empty()) {
     throw InputError(style.With("kind", "reference") + ": omit " + style.Name("kind") + " to use the full reference model");
   }
-  const std::string degree_text = std::to_string(r.degree);
-  if (kind == FieldKind::kDegree && r.degree < 1) throw InputError(style.With("degree", degree_text) + ": must be ≥ 1");
+  const int degree_asked = r.degree.value_or(0);
+  const std::string degree_text = std::to_string(degree_asked);
+  if (kind == FieldKind::kDegree && degree_asked < 1) throw InputError(style.With("degree", degree_text) + ": must be ≥ 1");
   std::shared_ptr<const CoefficientModel> model;
   try {
     model = LoadModel(r.model, r.data_dir);
@@ -45,7 +35,7 @@ GeomagneticField MakeRequestedField(const FieldRequest& r, const ArgumentStyle& 
   }
   const int degree = [&] {
     try {
-      return TruncationDegree(kind, r.degree, model->max_degree());
+      return TruncationDegree(kind, degree_asked, model->max_degree());
     } catch (const InputError& e) {
       const std::string argument = kind == FieldKind::kDegree ? style.With("degree", degree_text) : style.With("kind", r.kind);
       throw InputError(argument + ": " + e.what() + " (" + model->source_path() + ")");

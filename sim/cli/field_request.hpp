@@ -4,28 +4,18 @@
 /// (a degree or a named kind), the point coordinates and the ranges of the point columns. Messages
 /// name an argument the way its caller spells it: `--degree 0` on the command line, `degree=0` in
 /// Python.
+#include <optional>
 #include <string>
-#include <string_view>
 
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/point_fields.hpp"
+#include "sim/io/argument_style.hpp"
 
 namespace magsim {
 
-/// How arguments are written in messages.
-struct ArgumentStyle {
-  bool command_line{true};  ///< true: "--allow-outside-validity", "--degree 3"; false: "allow_outside_validity", "degree=3"
-  /// The argument `snake_name` (e.g. "allow_outside_validity") as the caller spells it.
-  std::string Name(std::string_view snake_name) const;
-  /// The argument with its value, e.g. "--degree 3" or "degree=3" (the value clipped for messages).
-  std::string With(std::string_view snake_name, std::string_view value) const;
-};
-inline constexpr ArgumentStyle kCommandLineArguments{true};
-inline constexpr ArgumentStyle kPythonArguments{false};
-
 struct FieldRequest {
   std::string model;                  ///< name (IGRF14, WMM2025, …) or path of a .SHC/.COF file
-  int degree{0};                      ///< truncation degree; 0: not given
+  std::optional<int> degree;          ///< truncation degree; empty: not given
   std::string kind;                   ///< named truncation; empty: not given (→ the full reference model)
   std::string data_dir;               ///< searched first for a model name; may be empty
   bool allow_outside_validity{false};  ///< extrapolate (with a warning) instead of refusing

@@ -1,59 +1,30 @@
 #include "orbit_command.hpp"
 
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>  // cross()
-
-#include "core/constants.hpp"
-#include "fieldmodels/frames.hpp"
-#include "core/input_error.hpp"
 #include "core/time.hpp"
+#include "sim/config/scenario_config.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/general_format.hpp"
 #include "sim/io/interrupt.hpp"
-#include "orbits/orbit_propagator.hpp"
-#include "sim/config/scenario_config.hpp"
+#include "sim/outputs/orbit_table.hpp"
 
 namespace magsim {
 namespace {
 
-// d(GMST)/dt of the IAU-1982 expression at J2000 [rad/s] (1.00273790935 turns per solar day).
-constexpr double kEarthRotationRate_rad_s = 1.00273790935 * 2.0 * kPi / 86400.0;
-// A cap on rows, so that a tiny --interval-s cannot produce an unbounded file.
-constexpr double kMaxRows = 1e7;
-
-constexpr const char* kHeader =
-    "time_s,utc,x_I_km,y_I_km,z_I_km,vx_I_km_s,vy_I_km_s,vz_I_km_s,x_E_km,y_E_km,z_E_km,vx_E_km_s,vy_E_km_s,"
-    "vz_E_km_s,latitude_deg,longitude_deg,altitude_km\n";
-
 void WriteOrbitCsv(const ScenarioConfig& c, double interval_s, std::ostream& out) {
-  auto orbit = MakeOrbitPropagator(c.orbit, c.epoch);
-  out << kHeader;
-  const double rows = std::floor(c.duration_s / interval_s + 1e-9) + 1.0;
-  for (long long k = 0; k < static_cast<long long>(rows); ++k) {
-    const double t = static_cast<double>(k) * interval_s;
-    const OrbitState s = orbit->At(t);
-    const Eigen::Matrix3d R_IE_t = R_IE(GreenwichMeanSiderealAngle(c.epoch.PlusSeconds(t)));
-    const Eigen::Vector3d r_E = R_IE_t.transpose() * s.r_I_m;
-    const Eigen::Vector3d v_E =
-        R_IE_t.transpose() * (s.v_I_m_s - Eigen::Vector3d(0.0, 0.0, kEarthRotationRate_rad_s).cross(s.r_I_m));
-    const GeodeticPosition g = EcefToGeodetic(r_E);
-    const double values[] = {s.r_I_m.x() / 1e3, s.r_I_m.y() / 1e3, s.r_I_m.z() / 1e3, s.v_I_m_s.x() / 1e3,
-                             s.v_I_m_s.y() / 1e3, s.v_I_m_s.z() / 1e3, r_E.x() / 1e3, r_E.y() / 1e3, r_E.z() / 1e3,
-                             v_E.x() / 1e3, v_E.y() / 1e3, v_E.z() / 1e3, g.latitude_rad * kRadToDeg,
-                             g.longitude_rad * kRadToDeg, g.height_m / 1e3};
-    out << FormatDouble(t) << ',' << FormatUtcIso8601(c.epoch.PlusSeconds(t));
-    for (double v : values) {
-      if (!std::isfinite(v)) throw InputError(c.source_file + ": orbit at t = " + FormatDouble(t) + " s is not finite");
-      out << ',' << FormatDouble(v);
-    }
+  out << "time_s,utc";
+  for (const char* column : kOrbitColumns) out << ',' << column;
+  out << '\n';
+  SampleOrbit(c, interval_s, [&](double t, UtcTime utc, std::span<const double, 15> values) {
+    out << FormatDouble(t) << ',' << FormatUtcIso8601(utc);
+    for (double v : values) out << ',' << FormatDouble(v);
     out << '\n';
-  }
+  });
 }
 
 }  // namespace
@@ -79,15 +50,7 @@ void AddOrbitSubcommand(CLI::App& app) {
     // Computes before it writes: Ctrl-C ends it at once, removing the --output temporary first.
     InstallInterruptHandlers(InterruptMode::kRemoveTemporariesAndDie);
     const ScenarioConfig c = LoadScenarioConfig(o->config, o->sets);
-    double interval_s = o->interval_s;
-    if (interval_s == 0.0) interval_s = c.log_interval_s > 0.0 ? c.log_interval_s : c.step_s;
-    if (!(interval_s > 0.0) || !std::isfinite(interval_s) || interval_s > c.duration_s) {
-      throw InputError("--interval-s = " + FormatDouble(interval_s) + ": must be in (0, duration_s = " +
-                       FormatDouble(c.duration_s) + "]");
-    }
-    if (c.duration_s / interval_s + 1.0 > kMaxRows) {
-      throw InputError("--interval-s = " + FormatDouble(interval_s) + ": more than 1e7 rows; choose a larger interval");
-    }
+    const double interval_s = OrbitSampleInterval(c, o->interval_s, kCommandLineArguments);
     if (o->output.empty()) {
       std::ostringstream text;  // all or nothing on stdout too
       WriteOrbitCsv(c, interval_s, text);

@@ -155,13 +155,21 @@ void ScenarioConfig::Validate(const schema::Checker& check) const {
 }
 
 ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std::string>& set_flags) {
+  const std::filesystem::path p(path);
+  return LoadScenarioConfigFromNode(ParseYamlConfiguration(ReadConfigText(path), path),
+                                    {path, p.stem().string(), p.parent_path().string()}, set_flags);
+}
+
+ScenarioConfig LoadScenarioConfigFromNode(YAML::Node root, const ScenarioSource& from,
+                                          const std::vector<std::string>& set_flags) {
   auto source = std::make_shared<YamlSource>();
-  YAML::Node root = LoadYamlWithOverrides(path, set_flags, *source);
+  source->file = from.file;
+  ApplyOverrides(root, set_flags, *source);
   YamlReader reader(root, "", source);
   ScenarioConfig c;
-  c.source_file = path;
-  c.name = std::filesystem::path(path).stem().string();
-  config::YamlLoader loader(reader, std::filesystem::path(path).parent_path());
+  c.source_file = from.file;
+  c.name = from.name;
+  config::YamlLoader loader(reader, from.base_dir);
   loader.Load(c);
   // Resolution: what the keys imply (the orbit's derived elements and its TLE, the model files).
   const config::YamlChecker at_root(loader.reader());

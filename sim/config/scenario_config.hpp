@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "control/allocation/allocator.hpp"
 #include "control/attitude_command.hpp"
 #include "control/laws/bdot.hpp"
@@ -170,6 +172,18 @@ struct ScenarioConfig {
 /// Loads and validates `path` with `--set` overrides applied first, then resolves the orbit and
 /// the model files. Throws InputError.
 ScenarioConfig LoadScenarioConfig(const std::string& path, const std::vector<std::string>& set_flags = {});
+
+/// Where a configuration document came from, for messages and the echoes.
+struct ScenarioSource {
+  std::string file;      ///< names the document in messages and summary.json's config_file
+  std::string name;      ///< ScenarioConfig::name (the default output directory's name)
+  std::string base_dir;  ///< relative paths in the document are taken from here ("": the working directory)
+};
+/// LoadScenarioConfig's path for a document already in memory (the Python module builds it from a
+/// dict): `root` is a map of sections. Nodes without a position (not parsed from text) are named by
+/// `source.file` and their dotted key only.
+ScenarioConfig LoadScenarioConfigFromNode(YAML::Node root, const ScenarioSource& source,
+                                          const std::vector<std::string>& set_flags = {});
 
 /// The resolved configuration as YAML (every key, defaults included): `magsim run` of this text
 /// reproduces the run.

@@ -80,19 +80,21 @@ std::string ReadConfigText(const std::string& path) {
 
 void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) { RejectDuplicateKeysAt(node, "", file); }
 
-YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
-                                 YamlSource& source) {
-  source.file = path;
+YAML::Node ParseYamlConfiguration(const std::string& text, const std::string& name) {
   YAML::Node root;
   try {
-    root = YAML::Load(ReadConfigText(path));
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
   }
-  RejectDuplicateKeys(root, path);
+  RejectDuplicateKeys(root, name);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw InputError(path + ": the configuration must be a YAML map of sections");
+  if (!root.IsMap()) throw InputError(name + ": the configuration must be a YAML map of sections");
+  return root;
+}
+
+void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& set_flags, YamlSource& source) {
   for (const std::string& flag : set_flags) {
     const auto eq = flag.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -120,6 +122,13 @@ YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std:
     cur[parts.back()] = value;
     source.overrides[key] = flag;
   }
+}
+
+YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
+                                 YamlSource& source) {
+  source.file = path;
+  YAML::Node root = ParseYamlConfiguration(ReadConfigText(path), path);
+  ApplyOverrides(root, set_flags, source);
   return root;
 }
 

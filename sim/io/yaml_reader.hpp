@@ -31,9 +31,17 @@ std::string ReadConfigText(const std::string& path);
 /// its lookup returns the first, so a repeated key would otherwise be read silently wrong.
 void RejectDuplicateKeys(const YAML::Node& node, const std::string& file);
 
-/// Loads `path` and applies `--set` overrides (each "dotted.key=VALUE", VALUE parsed as YAML).
-/// Throws InputError for an unreadable file or a directory, a YAML syntax error (with line:column),
-/// a duplicate key or a bad override.
+/// Parses `text`, the configuration named `name` in messages, into a map of sections (an empty
+/// document gives an empty map). Throws InputError for a YAML syntax error (with line:column), a
+/// duplicate key or a document that is not a map.
+YAML::Node ParseYamlConfiguration(const std::string& text, const std::string& name);
+
+/// Applies `--set` overrides (each "dotted.key=VALUE", VALUE parsed as YAML) to `root`, a map, and
+/// records them in `source`, so errors at those keys name the flag. Throws InputError for a bad flag.
+void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& set_flags, YamlSource& source);
+
+/// Loads `path` (ReadConfigText, ParseYamlConfiguration) and applies the `--set` overrides.
+/// Throws InputError for an unreadable file or a directory, and as the two functions above.
 YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
                                  YamlSource& source);
 

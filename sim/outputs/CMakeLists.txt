@@ -4,6 +4,7 @@ add_library(magsim_outputs
   async_loop_logs.cpp
   run_outputs.cpp
   run_writer.cpp
+  orbit_table.cpp
 )
 target_include_directories(magsim_outputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(magsim_outputs PUBLIC magsim_engine magsim_io)

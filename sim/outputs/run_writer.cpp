@@ -40,7 +40,7 @@ std::vector<std::string> CarriedLoopLogs(const std::string& directory, const std
 }  // namespace
 
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs,
-                       bool show_progress) {
+                       bool show_progress, const RunObservers& observers) {
   // Everything is written into a staging directory that replaces `directory` as a whole at the end
   // (sim/io/output_directory.hpp); a failed or interrupted run leaves the old directory untouched.
   StagedOutputDirectory staged(directory);
@@ -55,12 +55,16 @@ RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& director
   SampleSink sink;
   if (!log_paths.empty()) {
     logs.emplace(log_paths, LoopLogLayout(config), config.log_digits);
-    sink = [&logs](std::size_t i, LogRow row) { logs->Write(i, row); };
+    sink = [&logs, &observers](std::size_t i, LogRow row) {
+      logs->Write(i, row);
+      if (observers.rows) observers.rows(i, row);
+    };
   }
   // Silent for the first second: the paper maneuver takes ~25 ms, a 10⁷ s run tens of seconds.
   Progress progress("run", "steps", config.StepCount(), show_progress, 1.0);
   const auto on_progress = [&](long long k) {
     progress.Advance(k);
+    if (observers.progress) observers.progress(k);
     ThrowIfInterrupted("stopped at t = " + FormatDouble(static_cast<double>(k) * config.step_s) + " s of " +
                        FormatDouble(config.duration_s) + " s; no output written");
   };

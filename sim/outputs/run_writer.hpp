@@ -19,12 +19,21 @@ struct RunOutputs {
   std::vector<std::string> stale_logs;
 };
 
+/// What a caller sees of a run besides its files (the Python module keeps the logs in memory and
+/// polls for Ctrl-C): `rows` receives every logged row as the loop logs do (SI values, layout
+/// LoopLogLayout); `progress` is called with the progress display and may throw to stop the run.
+struct RunObservers {
+  SampleSink rows;
+  ProgressSink progress;
+};
+
 /// Runs `config` and writes its outputs into a staging directory that then replaces `directory` as a
 /// whole (sim/io/output_directory.hpp); the previous directory's other entries are carried over.
-/// Throws InputError, or Interrupted after SIGINT/SIGTERM (the old directory is then untouched).
-/// `show_progress`: a progress display on stderr once the run has taken more than a second.
+/// Throws InputError, or Interrupted after SIGINT/SIGTERM, or what an observer throws (the old
+/// directory is then untouched). `show_progress`: a progress display on stderr once the run has
+/// taken more than a second.
 RunSummary RunAndWrite(const ScenarioConfig& config, const std::string& directory, RunOutputs* outputs = nullptr,
-                       bool show_progress = false);
+                       bool show_progress = false, const RunObservers& observers = {});
 
 /// The terminal effort table (per loop efforts, saturations, convergence, then penalties).
 void PrintEffortTable(const ScenarioConfig& config, const RunSummary& summary, std::ostream& out);
