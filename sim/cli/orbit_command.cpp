@@ -9,6 +9,7 @@
 #include "core/time.hpp"
 #include "sim/config/scenario_config.hpp"
 #include "sim/io/atomic_file.hpp"
+#include "sim/io/csv.hpp"
 #include "sim/io/general_format.hpp"
 #include "sim/io/interrupt.hpp"
 #include "sim/outputs/orbit_table.hpp"
@@ -17,13 +18,13 @@ namespace magsim {
 namespace {
 
 void WriteOrbitCsv(const ScenarioConfig& c, double interval_s, std::ostream& out) {
-  out << "time_s,utc";
-  for (const char* column : kOrbitColumns) out << ',' << column;
-  out << '\n';
+  std::vector<std::string> header{"time_s", "utc"};
+  header.insert(header.end(), kOrbitColumns.begin(), kOrbitColumns.end());
+  out << CsvHeader(header);
   SampleOrbit(c, interval_s, [&](double t, UtcTime utc, std::span<const double, 15> values) {
-    out << FormatDouble(t) << ',' << FormatUtcIso8601(utc);
-    for (double v : values) out << ',' << FormatDouble(v);
-    out << '\n';
+    std::vector<CsvCell> row = {t, FormatUtcIso8601(utc)};
+    row.insert(row.end(), values.begin(), values.end());
+    out << CsvLine(row);
   });
 }
 
