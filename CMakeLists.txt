@@ -52,6 +52,32 @@ if(MAGSIM_BUILD_TESTS OR MAGSIM_BUILD_BENCH)
   endif()
 endif()
 
+# The Python module (python/, docs/python.md): built when Debian's pybind11-dev is found, for
+# /usr/bin/python3 (MAGSIM_PYTHON_EXECUTABLE names another interpreter). A Python extension is a shared
+# object, so every library it links is then compiled as position-independent code;
+# -fno-semantic-interposition keeps the calls between them as direct (and inlinable) as in the
+# executable's position-independent build. Not with the sanitizers or libFuzzer, whose runtimes a
+# python3 process does not load.
+option(MAGSIM_PYTHON "Build the Python module (needs pybind11-dev; off when it is not found)" ON)
+set(MAGSIM_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the Python module is built for")
+set(MAGSIM_PYTHON_ENABLED OFF)
+if(MAGSIM_PYTHON AND (MAGSIM_SANITIZE OR MAGSIM_FUZZ))
+  message(STATUS "magsim: the Python module is not built with MAGSIM_SANITIZE or MAGSIM_FUZZ")
+elseif(MAGSIM_PYTHON)
+  set(Python_EXECUTABLE ${MAGSIM_PYTHON_EXECUTABLE})
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(MAGSIM_PYTHON_ENABLED ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-fno-semantic-interposition)
+    endif()
+  else()
+    message(STATUS "magsim: pybind11 not found (apt-get install pybind11-dev); the Python module is not built")
+  endif()
+endif()
+
 # Where the coefficient files are looked for when neither --data-dir nor MAGSIM_DATA_DIR is given.
 set(MAGSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -64,6 +90,9 @@ add_subdirectory(sensors)
 add_subdirectory(estimation)
 add_subdirectory(control)
 add_subdirectory(sim)
+if(MAGSIM_PYTHON_ENABLED)
+  add_subdirectory(python)
+endif()
 
 # `cmake --install build --prefix P`: P/bin/magsim (sim/CMakeLists.txt), the coefficient files in
 # P/share/magsim/data/ (found by the binary relative to itself, so a moved prefix still works), and

@@ -3,7 +3,8 @@
 ///
 /// Search order for a name: `--data-dir` (the explicit argument), then $MAGSIM_DATA_DIR, then the
 /// installed data directory `<dir of the executable>/../share/magsim/data` (where `cmake --install`
-/// puts them; for the Python module `<module dir>/../../../../share/magsim/data`), then `<repo>/data` (the files the repository ships, data/README.md).
+/// puts them; for the Python module, the same directory found from the package's location, see
+/// SetInstalledDataDir), then `<repo>/data` (the files the repository ships, data/README.md).
 /// In each directory the file is looked for as `igrf/NAME.SHC`, `wmm/NAME.COF`, `NAME.SHC`, `NAME.COF`
 /// (names compare case-insensitively).
 #include <memory>

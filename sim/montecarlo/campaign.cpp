@@ -103,7 +103,7 @@ void CampaignSession::Finish() {
   WriteCampaignOutputs(InfoOf(spec_), header_, journal_->rows(), options_.output_dir);
 }
 
-void RunOnThreads(CampaignSession& session, int threads) {
+void RunOnThreads(CampaignSession& session, int threads, const std::function<void()>& after_run) {
   const auto& pending = session.pending();
   const int n = std::max(1, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()));
   std::atomic<std::size_t> next{0};
@@ -114,6 +114,7 @@ void RunOnThreads(CampaignSession& session, int threads) {
     for (std::size_t i = next++; i < pending.size() && !InterruptRequested(); i = next++) {
       try {
         session.Record(pending[i], session.Execute(pending[i]));
+        if (after_run) after_run();
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

@@ -2,6 +2,7 @@
 /// One campaign in one output directory: which runs this process owes (its shard, minus those the
 /// journal already holds), executing and journaling them, and writing the result files at the end.
 /// The thread runner and the MPI runner both drive a CampaignSession.
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -70,8 +71,10 @@ class CampaignSession {
 /// Runs the session's pending runs on `threads` threads (0 = all hardware threads). Threads take the
 /// next pending index from a shared counter, so long and short runs balance out. After SIGINT or
 /// SIGTERM (sim/io/interrupt.hpp) no new run starts, and Interrupted is thrown once those under way
-/// are journalled.
-void RunOnThreads(CampaignSession& session, int threads);
+/// are journalled. `after_run`, if given, is called by each thread after each of its runs; what it
+/// throws stops the campaign the same way (the Python module polls Ctrl-C there, as Python's SIGINT
+/// handler is not magsim's) and is rethrown.
+void RunOnThreads(CampaignSession& session, int threads, const std::function<void()>& after_run = {});
 
 /// A whole campaign in this process: session, threads, outputs.
 void RunCampaign(const CampaignSpec& spec, const CampaignOptions& options);
