@@ -16,6 +16,9 @@ pybind11_add_module(_magsim MODULE
 target_include_directories(_magsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
 target_link_libraries(_magsim PRIVATE magsim_cli magsim_outputs magsim_montecarlo magsim_engine)
 set_target_properties(_magsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MAGSIM_PYTHON_PACKAGE_DIR})
+# The libraries' symbols stay inside the module (only PyInit__magsim is exported): calls between them
+# are then bound at link time, direct as in the executable, instead of going through the PLT.
+target_link_options(_magsim PRIVATE -Wl,--exclude-libs,ALL)
 
 foreach(file __init__.py __init__.pyi py.typed)
   configure_file(magsim/${file} ${MAGSIM_PYTHON_PACKAGE_DIR}/${file} COPYONLY)

@@ -6,12 +6,15 @@
           configs/paper_maneuver.yaml --quiet` with logs off: the whole call against the whole process,
           and the run's own wall_time_s (summary.json) of each.
 Repetitions are interleaved (C++, Python, C++, …) so that the machine's load affects both alike; the
-numbers are medians. Usage (from the repository, after building magsim, magsim_bench and _magsim):
+numbers are medians. Times are CPU times of the computing thread or process (Google Benchmark's
+per_point counter is CPU time too), which a shared machine's other work does not inflate as it
+does wall-clock times; the runs' wall_time_s are wall-clock times measured inside C++. Usage (from the repository, after building magsim, magsim_bench and _magsim):
   PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_python.py [--build build] [--repetitions 15]
 """
 import argparse
 import json
 import pathlib
+import resource
 import statistics
 import subprocess
 import tempfile
@@ -47,23 +50,28 @@ alt = rng.uniform(300, 1000, n)
 
 
 def python_field_per_point_s():
-    start = time.perf_counter()
+    start = time.process_time()
     magsim.field("IGRF14", 2026.0, lat, lon, alt)
-    return (time.perf_counter() - start) / n
+    return (time.process_time() - start) / n
+
+
+def children_cpu_s():
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def cli_run_s(directory):
-    start = time.perf_counter()
+    start = children_cpu_s()
     subprocess.run([str(build / "sim" / "magsim"), "run", str(config), "--quiet", "--output", directory,
                     "--set", logs_off[0]], check=True)
-    elapsed = time.perf_counter() - start
+    elapsed = children_cpu_s() - start
     return elapsed, json.loads((pathlib.Path(directory) / "summary.json").read_text())["wall_time_s"]
 
 
 def python_run_s():
-    start = time.perf_counter()
+    start = time.process_time()
     result = magsim.run(config, set=logs_off)
-    return time.perf_counter() - start, result.summary["wall_time_s"]
+    return time.process_time() - start, result.summary["wall_time_s"]
 
 
 python_field_per_point_s()  # warm-up: model file read, pages touched
@@ -81,9 +89,9 @@ with tempfile.TemporaryDirectory() as tmp:
         samples["py_core"].append(core)
 m = {k: statistics.median(v) for k, v in samples.items()}
 print(f"medians of {args.repetitions} interleaved repetitions")
-print(f"field per point: C++ BM_FieldBatch/13 {m['cpp_field'] * 1e9:.1f} ns, magsim.field ({n} points) "
+print(f"field per point, CPU: C++ BM_FieldBatch/13 {m['cpp_field'] * 1e9:.1f} ns, magsim.field ({n} points) "
       f"{m['py_field'] * 1e9:.1f} ns, ratio {m['py_field'] / m['cpp_field']:.3f}")
-print(f"paper maneuver, logs off: CLI process {m['cli_total'] * 1e3:.2f} ms, magsim.run call {m['py_total'] * 1e3:.2f} ms, "
+print(f"paper maneuver, logs off, CPU: CLI process {m['cli_total'] * 1e3:.2f} ms, magsim.run call {m['py_total'] * 1e3:.2f} ms, "
       f"ratio {m['py_total'] / m['cli_total']:.3f}")
 print(f"  run core (wall_time_s): CLI {m['cli_core'] * 1e3:.2f} ms, magsim.run {m['py_core'] * 1e3:.2f} ms, "
       f"ratio {m['py_core'] / m['cli_core']:.3f}")

@@ -44,3 +44,21 @@ def test_mc_errors(cli, repo, tmp_path):
     assert str(e.value) == expected
     with pytest.raises(magsim.InputError, match=r"threads=-1: must be within \[0, 1024\]"):
         magsim.mc(spec, threads=-1)
+
+
+def test_ctrl_c_stops_a_campaign(repo, tmp_path):
+    # No new run starts after Ctrl-C; the campaign's result files are not written (the journal of
+    # the finished runs stays, for --resume).
+    import _thread
+    import threading
+    import time
+    spec = repo / "configs" / "mc_orbits.yaml"
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    timer.start()
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        magsim.mc(spec, runs=100000, threads=2, output=tmp_path / "out")
+    assert time.monotonic() - start < 60
+    timer.join()
+    assert (tmp_path / "out").is_dir()
+    assert not (tmp_path / "out" / "runs.csv").exists()
