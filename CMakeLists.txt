@@ -90,9 +90,6 @@ add_subdirectory(sensors)
 add_subdirectory(estimation)
 add_subdirectory(control)
 add_subdirectory(sim)
-if(MAGSIM_PYTHON_ENABLED)
-  add_subdirectory(python)
-endif()
 
 # `cmake --install build --prefix P`: P/bin/magsim (sim/CMakeLists.txt), the coefficient files in
 # P/share/magsim/data/ (found by the binary relative to itself, so a moved prefix still works), and
@@ -105,6 +102,11 @@ if(MAGSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# After enable_testing(): its pytest and example cases are CTest cases.
+if(MAGSIM_PYTHON_ENABLED)
+  add_subdirectory(python)
 endif()
 
 if(MAGSIM_BUILD_BENCH)
