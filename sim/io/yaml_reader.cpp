@@ -101,13 +101,18 @@ std::string ReadConfigText(const std::string& path) { return ReadInputFile(path,
 
 void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) { RejectDuplicateKeysAt(node, "", file); }
 
-YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
-                                 YamlSource& source) {
-  source.file = ClipForMessage(path);
-  YAML::Node root = LoadYamlFile(path);
-  RejectDuplicateKeys(root, source.file);
+YAML::Node ParseYamlConfiguration(const std::string& text, const std::string& name) {
+  // The checked document reader (yaml_document.hpp): one document, standard tags, the node budget
+  // and depth, recursive aliases refused, errors at file:line:col.
+  const std::string where = ClipForMessage(name);
+  YAML::Node root = ParseYamlDocument(text, where);
+  RejectDuplicateKeys(root, where);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw InputError(source.file + ": the configuration must be a YAML map of sections");
+  if (!root.IsMap()) throw InputError(where + ": the configuration must be a YAML map of sections");
+  return root;
+}
+
+void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& set_flags, YamlSource& source) {
   for (const std::string& flag : set_flags) {
     const auto eq = flag.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -156,6 +161,13 @@ YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std:
     }
     source.overrides[key] = flag;
   }
+}
+
+YAML::Node LoadYamlWithOverrides(const std::string& path, const std::vector<std::string>& set_flags,
+                                 YamlSource& source) {
+  source.file = ClipForMessage(path);
+  YAML::Node root = ParseYamlConfiguration(ReadConfigText(path), path);
+  ApplyOverrides(root, set_flags, source);
   return root;
 }
 
