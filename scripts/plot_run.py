@@ -126,6 +126,15 @@ def command_steps(commands, end_s, key):
     return times, values
 
 
+def effort_note(interval_s, step_s):
+    """(exact, note): whether the cumulative sums of the logged values are summary.json's integrals (a
+    log row per step), and what the effort panels say about it."""
+    if abs(interval_s - step_s) <= 1e-9 * step_s:
+        return True, "exact: a log row per step, the curves end on summary.json's integrals"
+    return False, (f"APPROXIMATE curves: a log row every {interval_s:g} s, steps of {step_s:g} s; "
+                   f"★ = summary.json's exact total\n(--set output.log_interval_s={step_s:g} gives the exact curve)")
+
+
 def load_summary(directory):
     summary_path = os.path.join(directory, "summary.json")
     try:
@@ -167,7 +176,7 @@ def main(argv):
     dipole_ax, wheel_ax, rate_ax = axes[2]
     # With a row per step the sums of the logged (held) values are summary.json's integrals to the logs'
     # digits; with coarser logs they are only indicative (they miss or overweight the fast kick at t = 0).
-    exact = abs(interval_s - step_s) <= 1e-9 * step_s
+    exact, note = effort_note(interval_s, step_s)
     style = "-" if exact else "--"
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, (loop, log) in enumerate(zip(loops, logs)):
@@ -211,9 +220,6 @@ def main(argv):
         ax.grid(True, alpha=0.3)
     if all(r > 0 for line in rate_ax.get_lines() for r in line.get_ydata() if not math.isnan(r)):
         rate_ax.set_yscale("log")
-    note = ("exact: a log row per step, the curves end on summary.json's integrals" if exact else
-            f"APPROXIMATE curves: a log row every {interval_s:g} s, steps of {step_s:g} s; "
-            f"★ = summary.json's exact total\n(--set output.log_interval_s={step_s:g} gives the exact curve)")
     for ax in list(effort) + [dipole_ax]:
         ax.legend(fontsize=7, title="summary.json", title_fontsize=7)
         ax.set_title(note, fontsize=7, color="black" if exact else "tab:red")
