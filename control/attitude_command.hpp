@@ -20,12 +20,16 @@ struct AttitudeCommand {
   void Describe(V& v) {
     using namespace schema;
     using schema::Range;
-    // The paper's PD works on small-angle Euler errors: beyond ±90° its pitch is singular.
-    const Range within_90 = Range::Open(-90, 90);
+    // The full 3-2-1 range: roll and yaw once around (±180° name the same angle), pitch open at ±90°,
+    // where the 3-2-1 roll and yaw are not defined (gimbal lock) and neither is the PD's Euler error.
+    // The PD wraps each error into (−180°, 180°] (pd_attitude_law.hpp), so a command across ±180°
+    // turns the short way.
+    const Range once_around = Range::Closed(-180, 180);
     v(Number("time_s", time_s).Unit(units::kSeconds).In(Range::RightOpen(0, 1e8)).Doc("start time of the command"));
-    v(Number("roll_deg", angles_rad[0]).Unit(units::kDegrees).In(within_90).Rule("angles must be within ±90°").Doc("roll"));
-    v(Number("pitch_deg", angles_rad[1]).Unit(units::kDegrees).In(within_90).Rule("angles must be within ±90°").Doc("pitch"));
-    v(Number("yaw_deg", angles_rad[2]).Unit(units::kDegrees).In(within_90).Rule("angles must be within ±90°").Doc("yaw"));
+    v(Number("roll_deg", angles_rad[0]).Unit(units::kDegrees).In(once_around).Rule("roll must be within ±180°").Doc("roll"));
+    v(Number("pitch_deg", angles_rad[1]).Unit(units::kDegrees).In(Range::Open(-90, 90))
+          .Rule("pitch must be strictly within ±90° (3-2-1 angles are singular there)").Doc("pitch"));
+    v(Number("yaw_deg", angles_rad[2]).Unit(units::kDegrees).In(once_around).Rule("yaw must be within ±180°").Doc("yaw"));
   }
 };
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every committed result under results/ with the current magsim and fails on any
 # difference; also checks the README numbers that come from results.
-#   scripts/check_results.sh [--full] [--update] [--bin MAGSIM] [--threads N]
+#   scripts/check_results.sh [--full] [--update] [--only NAME,NAME] [--bin MAGSIM] [--threads N]
 # What is regenerated, at the committed settings (the configs the results were made from):
 #   studies     every configs/studies/*.yaml with a results/<study>/ directory; detumble_gain
 #               (888 runs of 8 h, minutes) only with --full
@@ -18,7 +18,8 @@
 # paths (a checkout's location); a prefix only by its runs.csv rows. Not compared: PNG figures
 # (they depend on matplotlib and fonts; --update redraws them), journal.txt (completion order of
 # the threads), results/REPORT.md prose (its numbers are quoted from the files checked here).
-# --update copies what differs into results/ (then commit it). Exit 0 when everything matches,
+# --update copies what differs into results/ (then commit it). --only limits the check to these
+# results/ directories (and skips the README check unless it names README). Exit 0 when everything matches,
 # 1 on a difference (each listed), 2 on a usage or build error.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,12 +29,14 @@ update=0
 threads=2
 bin=${MAGSIM_BIN:-}
 PREFIX_RUNS=${MAGSIM_CHECK_PREFIX_RUNS:-100}
+only=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --full) full=1; shift ;;
     --update) update=1; shift ;;
     --bin) bin=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
+    --only) only=",$2,"; shift 2 ;;
     -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "check_results: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -45,6 +48,7 @@ fi
 work=$(mktemp -d /tmp/magsim-check-results.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 start=$(date +%s)
+selected() { [[ -z $only || $only == *",$1,"* ]]; }
 bad=0
 adopt() {  # adopt COMMITTED_DIR NEW_DIR: with --update, the new files replace the committed ones
   if [[ $update -eq 1 ]]; then
@@ -58,6 +62,7 @@ adopt() {  # adopt COMMITTED_DIR NEW_DIR: with --update, the new files replace t
 # Studies.
 for dir in results/*/; do
   name=$(basename "$dir")
+  selected "$name" || continue
   config="configs/studies/$name.yaml"
   [[ -f "$config" ]] || continue
   if [[ $name == detumble_gain && $full -eq 0 ]]; then
@@ -80,6 +85,7 @@ done
 # Monte Carlo campaigns.
 for dir in results/mc_*/; do
   name=$(basename "$dir")
+  selected "$name" || continue
   runs=()
   kind=whole
   if [[ $full -eq 0 && $name != mc_detumble ]]; then
@@ -98,6 +104,7 @@ for dir in results/mc_*/; do
 done
 
 # The paper maneuver's sensitivity checks.
+if selected paper_maneuver; then
 /usr/bin/python3 scripts/paper_maneuver_checks.py "$bin" > "$work/checks.md"
 if ! cmp -s "$work/checks.md" results/paper_maneuver/checks.md; then
   echo "differs: results/paper_maneuver/checks.md"
@@ -105,10 +112,13 @@ if ! cmp -s "$work/checks.md" results/paper_maneuver/checks.md; then
   bad=1
   [[ $update -eq 1 ]] && cp "$work/checks.md" results/paper_maneuver/checks.md
 fi
+fi
 
 # README numbers.
-"$bin" run configs/paper_maneuver.yaml --output "$work/paper_maneuver" > "$work/paper_maneuver.stdout"
-/usr/bin/python3 "$root/scripts/compare_results.py" readme README.md "$work/paper_maneuver.stdout" results/mc_orbits/runs.csv || bad=1
+if selected README; then
+  "$bin" run configs/paper_maneuver.yaml --output "$work/paper_maneuver" > "$work/paper_maneuver.stdout"
+  /usr/bin/python3 "$root/scripts/compare_results.py" readme README.md "$work/paper_maneuver.stdout" results/mc_orbits/runs.csv || bad=1
+fi
 
 echo "check_results: done in $(( $(date +%s) - start )) s ($([[ $full -eq 1 ]] && echo full || echo "prefix of $PREFIX_RUNS runs for the long campaigns"))"
 if [[ $bad -ne 0 ]]; then

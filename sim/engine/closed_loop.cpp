@@ -146,7 +146,7 @@ class Simulation {
 
     if (last) {  // the final instant: its state and error, nothing applied after it
       L.metrics.RecordFinal(attitude, error);
-      if (log_now) Log(li, t, attitude, B_true_B, nullptr);
+      if (log_now) Log(li, t, attitude, B_true_B, R_BO, nullptr);
       return;
     }
     if (control_sample) {
@@ -163,7 +163,7 @@ class Simulation {
       return;
     }
     L.m_delivered_B_Am2 = out.m_B_Am2;
-    if (log_now) Log(li, t, attitude, B_true_B, &out);
+    if (log_now) Log(li, t, attitude, B_true_B, R_BO, &out);
     Eigen::Vector3d T_ext_B = out.T_mag_B_Nm;
     const DisturbanceInputs disturbance_inputs{R_BI, sample.r_I_m, B_true_B};
     for (const auto& d : disturbances_) T_ext_B += d->Torque_B_Nm(disturbance_inputs);
@@ -176,8 +176,11 @@ class Simulation {
   }
 
   void Log(std::size_t li, double t, const Eigen::Vector3d& attitude, const Eigen::Vector3d& B_true_B,
-           const ActuatorOutput* out) {
-    loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data());
+           const Eigen::Matrix3d& R_BO, const ActuatorOutput* out) {
+    const Loop& L = loops_[li];
+    // The rate relative to O, only on a log row: w_BO_B = w_BI_B − R_BO w_OI_O (docs/conventions.md).
+    const Eigen::Vector3d w_BO_B = L.body.w_BI_B_rad_s - R_BO * environment_.w_OI_O_rad_s();
+    L.Record(columns_, t, attitude, B_true_B, w_BO_B, out, row_.data());
     sink_(li, LogRow(row_.data(), row_.size()));
   }
 

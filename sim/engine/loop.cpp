@@ -28,6 +28,11 @@ LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vect
     layout.Add("yaw_est_deg", kRadToDeg);
     c.rods_on = layout.Add("rods_on");
   }
+  c.q_IB = layout.Add("q_IB_w");  // scalar first, as core/quaternion.hpp's QuaternionWxyz
+  layout.Add("q_IB_x");
+  layout.Add("q_IB_y");
+  layout.Add("q_IB_z");
+  c.w_BO = layout.AddXyz("w_BO", "_deg_s", kRadToDeg);
   c.mode = !mode_names.empty();
   if (c.mode) {
     c.mode_index = layout.numeric().size();

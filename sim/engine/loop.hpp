@@ -19,6 +19,7 @@
 #include "control/allocation/allocator.hpp"
 #include "control/laws/control_law.hpp"
 #include "control/modes/flight_modes.hpp"
+#include "core/quaternion.hpp"
 #include "dynamics/actuator_stage.hpp"
 #include "dynamics/rigid_body.hpp"
 #include "estimation/attitude_estimator.hpp"
@@ -41,12 +42,14 @@ struct LoopColumns {
   std::size_t time, attitude, rate, T_c, T_applied, m_x, m_z, tau_wheel, h_wheel, B_used, B_true;
   bool sensors{false};  ///< the run models sensors or non-default rods: the sensor columns follow
   std::size_t m_y{0}, b_meas{0}, attitude_est{0}, rods_on{0};
+  std::size_t q_IB{0}, w_BO{0};  ///< the attitude quaternion (scalar first) and the rate relative to O
   bool mode{false};     ///< the run flies flight modes: the last column is the mode's name
   std::size_t mode_index{0};
 };
 
 /// Declares the loop-log columns in `layout` (the paper configuration's 23, then the 8 sensor
-/// columns when sensor_columns, then `mode` when mode_names is not empty).
+/// columns when sensor_columns, then q_IB_w…z and w_BO_x…z_deg_s, then `mode` when mode_names is not
+/// empty). The quaternion and w_BO_B come after every older column so that a log keeps their positions.
 LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names);
 
 struct Loop {
@@ -97,9 +100,11 @@ struct Loop {
   std::size_t mode() const { return modes ? modes->sequencer().active() : 0; }
 
   /// One log row (SI values in the slots of `columns`). `out`: this step's actuator outputs, or null
-  /// at the final instant (nothing is applied after it: zeros).
+  /// at the final instant (nothing is applied after it: zeros). w_BO_B_rad_s: the body rate relative
+  /// to the orbital frame, w_BI_B − R_BO w_OI_O [rad/s] (the caller has R_BO and the orbit's rate).
   void Record(const LoopColumns& columns, double t_s, const Eigen::Vector3d& attitude_rad,
-              const Eigen::Vector3d& B_true_B_T, const ActuatorOutput* out, double* row) const {
+              const Eigen::Vector3d& B_true_B_T, const Eigen::Vector3d& w_BO_B_rad_s, const ActuatorOutput* out,
+              double* row) const {
     const auto put3 = [row](std::size_t slot, const Eigen::Vector3d& v) {
       row[slot] = v.x();
       row[slot + 1] = v.y();
@@ -122,6 +127,9 @@ struct Loop {
       put3(columns.attitude_est, measurement.attitude_est_rad);
       row[columns.rods_on] = out ? out->rod_on_fraction : 0.0;
     }
+    const QuaternionWxyz q = ToScalarFirst(body.q_IB);
+    for (std::size_t i = 0; i < q.size(); ++i) row[columns.q_IB + i] = q[i];
+    put3(columns.w_BO, w_BO_B_rad_s);
     if (columns.mode) row[columns.mode_index] = static_cast<double>(mode());
   }
 };

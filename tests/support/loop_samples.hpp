@@ -7,6 +7,9 @@
 #include <functional>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/quaternion.hpp"
 
 #include "sim/config/scenario_config.hpp"
 #include "sim/engine/closed_loop.hpp"
@@ -22,6 +25,8 @@ struct LoopSample {
   Eigen::Vector3d B_model_B_T, B_true_B_T;
   Eigen::Vector3d b_meas_B_T{Eigen::Vector3d::Zero()}, attitude_est_rad{Eigen::Vector3d::Zero()};  ///< sensor columns
   double rod_on_fraction{0.0}, m_y_B_Am2{0.0};
+  Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d w_BO_B_rad_s{Eigen::Vector3d::Zero()};
   std::size_t mode{0};
 };
 
@@ -44,6 +49,8 @@ inline LoopSample DecodeRow(const magsim::LoopColumns& c, magsim::LogRow r) {
     s.rod_on_fraction = r[c.rods_on];
   }
   s.m_B_Am2 = Eigen::Vector3d(r[c.m_x], s.m_y_B_Am2, r[c.m_z]);
+  s.q_IB = magsim::FromScalarFirst({r[c.q_IB], r[c.q_IB + 1], r[c.q_IB + 2], r[c.q_IB + 3]});
+  s.w_BO_B_rad_s = v3(c.w_BO);
   if (c.mode) s.mode = static_cast<std::size_t>(r[c.mode_index]);
   return s;
 }

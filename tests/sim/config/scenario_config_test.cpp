@@ -151,10 +151,27 @@ TEST_F(ConfigFile, BadEntryOfAnOverriddenListNamesTheFlag) {
   EXPECT_NE(msg.find("--set " + flag + ": loops[0].model.kind = quadrupol: must be one of"), std::string::npos) << msg;
 }
 
+// The full 3-2-1 range (docs/conventions.md): roll and yaw within ±180° (both ends: the same angle),
+// pitch strictly within ±90°. Truth: the range of the 3-2-1 parametrisation itself.
 TEST_F(ConfigFile, CommandAngleOutOfRangeNamesItsOwnKey) {
-  const std::string msg = ErrorOf(Replace(kMinimal, "yaw_deg: -3", "yaw_deg: -95"));
+  std::string msg = ErrorOf(Replace(kMinimal, "yaw_deg: -3", "yaw_deg: -180.5"));
   EXPECT_NE(msg.find(":12:"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("commands[0].yaw_deg = -95: angles must be within ±90°"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("commands[0].yaw_deg = -180.5: yaw must be within ±180°"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal, {"commands=[{time_s: 0, roll_deg: 181, pitch_deg: 0, yaw_deg: 0}]"});
+  EXPECT_NE(msg.find("commands[0].roll_deg = 181: roll must be within ±180°"), std::string::npos) << msg;
+  msg = ErrorOf(kMinimal, {"commands=[{time_s: 0, roll_deg: 0, pitch_deg: 90, yaw_deg: 0}]"});
+  EXPECT_NE(msg.find("commands[0].pitch_deg = 90: pitch must be strictly within ±90°"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigFile, CommandsAcceptTheFullEulerRange) {
+  const ScenarioConfig c = LoadScenarioConfig(
+      Write(kMinimal), {"commands=[{time_s: 0, roll_deg: -180, pitch_deg: -89.9, yaw_deg: 180}, "
+                        "{time_s: 10, roll_deg: 135, pitch_deg: 89.9, yaw_deg: -95}]"});
+  ASSERT_EQ(c.commands.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.commands[0].angles_rad[0], -kPi);
+  EXPECT_DOUBLE_EQ(c.commands[0].angles_rad[2], kPi);
+  EXPECT_DOUBLE_EQ(c.commands[1].angles_rad[1], 89.9 * kDegToRad);
+  EXPECT_DOUBLE_EQ(c.commands[1].angles_rad[2], -95 * kDegToRad);
 }
 
 TEST_F(ConfigFile, LogDigitsDefaultAndRange) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/attitude.hpp"
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
 #include "sim/engine/closed_loop.hpp"
@@ -141,7 +142,7 @@ TEST(ClosedLoop, LogsCarryTheConfiguredDigits) {
       std::vector<double> cols;
       std::istringstream fields(line);
       for (std::string f; std::getline(fields, f, ',');) cols.push_back(std::strtod(f.c_str(), nullptr));
-      ASSERT_EQ(cols.size(), 23u) << line;
+      ASSERT_EQ(cols.size(), 30u) << line;  // 23 + q_IB (4) + w_BO_B (3)
       const magsim_test::LoopSample& e = expected[row];
       // time_s, Tc_x_Nm (column 7), T_z_Nm (12), m_x_Am2 (13), h_wheel_Nms (16)
       const double truth[] = {e.time_s, e.T_commanded_B_Nm.x(), e.T_applied_B_Nm.z(), e.m_B_Am2.x(),
@@ -157,6 +158,66 @@ TEST(ClosedLoop, LogsCarryTheConfiguredDigits) {
     }
     EXPECT_EQ(row, expected.size());
   }
+}
+
+// The q_IB and w_BO_B columns. Truth: closed forms of the initial conditions. The first row is the
+// initial state, so w_BO_B is the configured initial rate, and q_IB is R_IB = R_IO R_OB with R_OB =
+// (R1(φ) R2(θ) R3(ψ))ᵀ (docs/conventions.md) and the orbital frame at the ascending node of a circular
+// orbit with RAAN 0 written out by hand: position r̂ = x_I, velocity v̂ = (0, cos i, sin i), so
+// x_O = v̂, z_O = −r̂, y_O = z_O × x_O = (0, sin i, −cos i) (= −ĥ). Invariant at every row: |q_IB| = 1
+// and the Euler columns are the 3-2-1 angles of R_BO = R_BI R_IO with the orbital frame of the same
+// instant recomputed from the orbit (the environment's own sample).
+TEST(ClosedLoop, LogsCarryTheQuaternionAndTheRateRelativeToTheOrbitFrame) {
+  const double roll = 10, pitch = -20, yaw = 30, i = 60 * kDegToRad;
+  ScenarioConfig c = Short({"orbit.sun_synchronous=false", "orbit.inclination_deg=60", "orbit.raan_deg=0",
+                            "orbit.arg_latitude_deg=0", "orbit.j2_raan_drift=false", "output.log_interval_s=5",
+                            "spacecraft.initial_attitude_deg=[10, -20, 30]",
+                            "spacecraft.initial_rate_deg_s=[0.1, -0.2, 0.3]"});
+  std::vector<magsim_test::LoopSample> rows;
+  RunClosedLoop(c, magsim_test::Decoding(c, [&](std::size_t loop, const magsim_test::LoopSample& x) {
+    if (loop == 2) rows.push_back(x);
+  }));
+  ASSERT_FALSE(rows.empty());
+  const auto R1 = [](double a) { return Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitX()).toRotationMatrix(); };
+  const auto R2 = [](double a) { return Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitY()).toRotationMatrix(); };
+  const auto R3 = [](double a) { return Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); };
+  const Eigen::Matrix3d R_BO = R1(roll * kDegToRad) * R2(pitch * kDegToRad) * R3(yaw * kDegToRad);
+  Eigen::Matrix3d R_IO;  // columns: x_O, y_O, z_O in I
+  R_IO.col(0) = Eigen::Vector3d(0, std::cos(i), std::sin(i));
+  R_IO.col(1) = Eigen::Vector3d(0, std::sin(i), -std::cos(i));
+  R_IO.col(2) = Eigen::Vector3d(-1, 0, 0);
+  const Eigen::Quaterniond q_IB_truth(R_IO * R_BO.transpose());
+  EXPECT_EQ(rows[0].time_s, 0.0);
+  EXPECT_LT(rows[0].q_IB.angularDistance(q_IB_truth), 1e-12);
+  EXPECT_LT((rows[0].w_BO_B_rad_s - Eigen::Vector3d(0.1, -0.2, 0.3) * kDegToRad).norm(), 1e-15);
+  LoopEnvironment environment(c);
+  long long k = 0;
+  for (const magsim_test::LoopSample& x : rows) {
+    EXPECT_NEAR(x.q_IB.norm(), 1.0, 1e-12);
+    for (const long long row_k = std::llround(x.time_s / c.step_s); k <= row_k; ++k) environment.Update(k, true);
+    const Eigen::Matrix3d R = x.q_IB.conjugate().toRotationMatrix() * environment.sample().R_OI.transpose();
+    const EulerAngles321 e = Euler321From_R_BO(R);
+    EXPECT_NEAR(e.roll_rad, x.attitude_rad[0], 1e-12);
+    EXPECT_NEAR(e.pitch_rad, x.attitude_rad[1], 1e-12);
+    EXPECT_NEAR(e.yaw_rad, x.attitude_rad[2], 1e-12);
+  }
+}
+
+// A yaw command across ±180° (the full Euler range of `commands`): from yaw 170° to −170° the short
+// way is +20° through 180°, the long way −340° through 0°. Truth: the wrapped error invariant — the
+// ideal loop's |yaw| stays above 150° the whole run (it never heads through 0°) and it ends within
+// the convergence tolerance of −170° (the Euler error the law sees is WrapPi(command − yaw)).
+TEST(ClosedLoop, AYawCommandAcrossPlusMinus180TurnsTheShortWay) {
+  ScenarioConfig c = LoadScenarioConfig(kPaperConfig, {"spacecraft.initial_attitude_deg=[0, 0, 170]",
+                                                       "commands=[{time_s: 0, roll_deg: 0, pitch_deg: 0, yaw_deg: -170}]",
+                                                       "output.log_interval_s=10"});
+  double smallest_abs_yaw = kPi;
+  const RunSummary s = RunClosedLoop(c, magsim_test::Decoding(c, [&](std::size_t loop, const magsim_test::LoopSample& x) {
+    if (loop == 0) smallest_abs_yaw = std::min(smallest_abs_yaw, std::fabs(x.attitude_rad[2]));
+  }));
+  EXPECT_GT(smallest_abs_yaw, 150 * kDegToRad);
+  EXPECT_EQ(s.loops[0].status, "ok");
+  EXPECT_LT(std::fabs(WrapPi(s.loops[0].final_attitude_rad[2] + 170 * kDegToRad)), 1.0 * kDegToRad);
 }
 
 // The whole run, epoch to epoch + duration_s, must lie in the truth's validity window

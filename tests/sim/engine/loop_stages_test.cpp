@@ -172,8 +172,9 @@ TEST(EngineStages, ALogRowDecodesBackToTheSignalsItWasRecordedFrom) {
     for (const bool modes : {false, true}) {
       LogLayout layout;
       const LoopColumns c = DeclareLoopColumns(layout, sensors, modes ? std::vector<std::string>{"a", "b"} : std::vector<std::string>{});
-      EXPECT_EQ(layout.numeric().size(), 23u + (sensors ? 8u : 0u));
+      EXPECT_EQ(layout.numeric().size(), 23u + (sensors ? 8u : 0u) + 7u);
       Loop L;
+      L.body.q_IB = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
       L.body.w_BI_B_rad_s = v3();
       L.body.wheel_momentum_Nms = u(rng);
       L.law_output.T_c_B_Nm = v3();
@@ -181,9 +182,9 @@ TEST(EngineStages, ALogRowDecodesBackToTheSignalsItWasRecordedFrom) {
       L.measurement.b_meas_B_T = v3();
       L.measurement.attitude_est_rad = v3();
       ActuatorOutput out{v3(), u(rng), v3(), v3(), false, false, 0.5};
-      const Eigen::Vector3d attitude = v3(), B_true = v3();
+      const Eigen::Vector3d attitude = v3(), B_true = v3(), w_BO_B = v3();
       std::vector<double> row(layout.width());
-      L.Record(c, 12.5, attitude, B_true, &out, row.data());
+      L.Record(c, 12.5, attitude, B_true, w_BO_B, &out, row.data());
       const magsim_test::LoopSample s = magsim_test::DecodeRow(c, LogRow(row.data(), row.size()));
       EXPECT_EQ(s.time_s, 12.5);
       EXPECT_EQ(Eigen::Vector3d(s.attitude_rad[0], s.attitude_rad[1], s.attitude_rad[2]), attitude);
@@ -196,6 +197,8 @@ TEST(EngineStages, ALogRowDecodesBackToTheSignalsItWasRecordedFrom) {
       EXPECT_EQ(s.wheel_momentum_Nms, L.body.wheel_momentum_Nms);
       EXPECT_EQ(s.B_model_B_T, L.measurement.B_used_B_T);
       EXPECT_EQ(s.B_true_B_T, B_true);
+      EXPECT_EQ(s.q_IB.coeffs(), L.body.q_IB.coeffs());  // the same four numbers (not only up to sign)
+      EXPECT_EQ(s.w_BO_B_rad_s, w_BO_B);
       if (sensors) {
         EXPECT_EQ(s.m_y_B_Am2, out.m_B_Am2.y());
         EXPECT_EQ(s.b_meas_B_T, L.measurement.b_meas_B_T);
@@ -205,6 +208,10 @@ TEST(EngineStages, ALogRowDecodesBackToTheSignalsItWasRecordedFrom) {
       // Units of the written columns: degrees, °/s and nT where the names say so.
       EXPECT_DOUBLE_EQ(layout.numeric()[layout.Find("roll_deg")].scale, kRadToDeg);
       EXPECT_DOUBLE_EQ(layout.numeric()[layout.Find("Btrue_x_nT")].scale, 1e9);
+      EXPECT_DOUBLE_EQ(layout.numeric()[layout.Find("w_BO_z_deg_s")].scale, kRadToDeg);
+      EXPECT_DOUBLE_EQ(layout.numeric()[layout.Find("q_IB_w")].scale, 1.0);
+      // The new columns follow every older one (old logs keep their column positions).
+      EXPECT_EQ(layout.Find("q_IB_w"), 23u + (sensors ? 8u : 0u));
       EXPECT_EQ(layout.has_text(), modes);
     }
   }
