@@ -15,6 +15,8 @@ import os
 import re
 import sys
 
+from plot_mc import quantile  # type-7, as summary.json (this script's directory is on the path)
+
 VOLATILE = {"wall_time_s", "magsim_version"}
 TIMING = re.compile(r".*ns_per_eval$")       # degree_cost measures evaluation times
 ABSOLUTE = re.compile(r"^/.*/(data/[^/]+/[^/]+)$")  # a model file's path: keep data/<dir>/<file>
@@ -90,15 +92,6 @@ def prefix(committed, new, n):
         print(f"differs: {committed}runs.csv run {i} ({first_difference([old_header, old.get(i, [])], [old_header, fresh.get(i, [])])})")
     print(f"check_results: {committed}runs.csv: {n - len(differ)} of the first {n} runs identical")
     return 1 if differ else 0
-
-
-def quantile(sorted_values, q):
-    """Type-7 quantile, as summary.json."""
-    pos = q * (len(sorted_values) - 1)
-    i = int(math.floor(pos))
-    if i + 1 >= len(sorted_values):
-        return sorted_values[-1]
-    return sorted_values[i] + (pos - i) * (sorted_values[i + 1] - sorted_values[i])
 
 
 def close_to_printed(value, printed):
