@@ -181,7 +181,7 @@ class Simulation {
 
     if (last) {  // the final instant: its state and error, nothing applied after it
       L.metrics.RecordFinal(attitude, error);
-      if (log_now) Log(li, t, attitude, B_true_B, nullptr);
+      if (log_now) Log(li, t, attitude, B_true_B, R_BO, nullptr);
       return;
     }
     if (control_sample) {
@@ -214,7 +214,7 @@ class Simulation {
       T_ext_B += T_B;
       if (columns_.disturbances) T_sources_B_[d.source] = T_B;
     }
-    if (log_now) Log(li, t, attitude, B_true_B, &out);
+    if (log_now) Log(li, t, attitude, B_true_B, R_BO, &out);
     if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, L.allocation.m_B_Am2, out, L.allocation.near_singular, c_.step_s, L.mode())) {
       StopNonFinite(L, t, FiniteCommandAndOutputs(L.law_output, out) ? "an effort integral" : kNonFiniteOutputs);
       return;
@@ -225,15 +225,18 @@ class Simulation {
   }
 
   void Log(std::size_t li, double t, const Eigen::Vector3d& attitude, const Eigen::Vector3d& B_true_B,
-           const ActuatorOutput* out) {
+           const Eigen::Matrix3d& R_BO, const ActuatorOutput* out) {
+    const Loop& L = loops_[li];
+    // The rate relative to O, only on a log row: w_BO_B = w_BI_B − R_BO w_OI_O (docs/conventions.md).
+    const Eigen::Vector3d w_BO_B = L.body.w_BI_B_rad_s - R_BO * environment_.w_OI_O_rad_s();
     const std::span<const Eigen::Vector3d> T_sources =
         out ? std::span<const Eigen::Vector3d>(T_sources_B_) : std::span<const Eigen::Vector3d>();
     if (columns_.sun) {
-      const Eigen::Matrix3d R_BI = loops_[li].body.q_IB.conjugate().toRotationMatrix();
-      loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data(), T_sources, R_BI * environment_.sun_direction_I(),
-                        environment_.illuminated_fraction());
+      const Eigen::Matrix3d R_BI = L.body.q_IB.conjugate().toRotationMatrix();
+      L.Record(columns_, t, attitude, B_true_B, w_BO_B, out, row_.data(), T_sources, R_BI * environment_.sun_direction_I(),
+               environment_.illuminated_fraction());
     } else {
-      loops_[li].Record(columns_, t, attitude, B_true_B, out, row_.data(), T_sources);
+      L.Record(columns_, t, attitude, B_true_B, w_BO_B, out, row_.data(), T_sources);
     }
     sink_(li, LogRow(row_.data(), row_.size()));
   }

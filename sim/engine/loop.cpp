@@ -47,6 +47,11 @@ LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vect
     c.T_sources = layout.numeric().size();
     for (const DisturbanceEntry& d : kDisturbances) layout.AddXyz("T_" + std::string(d.column), "_Nm");
   }
+  c.q_IB = layout.Add("q_IB_w");  // scalar first, as core/quaternion.hpp's QuaternionWxyz
+  layout.Add("q_IB_x");
+  layout.Add("q_IB_y");
+  layout.Add("q_IB_z");
+  c.w_BO = layout.AddXyz("w_BO", "_deg_s", kRadToDeg);
   c.mode = !mode_names.empty();
   if (c.mode) {
     c.mode_index = layout.numeric().size();

@@ -21,6 +21,7 @@
 #include "control/allocation/allocator.hpp"
 #include "control/laws/control_law.hpp"
 #include "control/modes/flight_modes.hpp"
+#include "core/quaternion.hpp"
 #include "dynamics/actuator_stage.hpp"
 #include "dynamics/disturbances/disturbance.hpp"
 #include "dynamics/rigid_body.hpp"
@@ -53,6 +54,7 @@ struct LoopColumns {
   /// axes, zeros for a source that is off.
   bool disturbances{false};
   std::size_t T_sources{0};
+  std::size_t q_IB{0}, w_BO{0};  ///< the attitude quaternion (scalar first) and the rate relative to O
   bool mode{false};     ///< the run flies flight modes: the last column is the mode's name
   std::size_t mode_index{0};
 };
@@ -66,8 +68,8 @@ struct LoopExtraColumns {
 
 /// Declares the loop-log columns in `layout` (the paper configuration's 23, then the 8 sensor
 /// columns when sensor_columns, the Sun's 4 and the determination's 11 when `extra` asks for them,
-/// then 3 per disturbance source (kDisturbances' order) with extra.disturbances, then `mode` when
-/// mode_names is not empty).
+/// then 3 per disturbance source (kDisturbances' order) with extra.disturbances, then in every log
+/// q_IB_w…z and w_BO_x…z_deg_s, then `mode` when mode_names is not empty).
 LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vector<std::string> mode_names,
                                LoopExtraColumns extra = {});
 
@@ -128,13 +130,15 @@ struct Loop {
   std::size_t mode() const { return modes ? modes->sequencer().active() : 0; }
 
   /// One log row (SI values in the slots of `columns`). `out`: this step's actuator outputs, or null
-  /// at the final instant (nothing is applied after it: zeros). T_sources_B_Nm: this step's torque of
-  /// every disturbance source in kDisturbances' order (empty: zeros, as at the final instant). sun_B,
-  /// ν: the true Sun direction in B and the illuminated fraction (read only with the Sun's columns).
+  /// at the final instant (nothing is applied after it: zeros). w_BO_B_rad_s: the body rate relative
+  /// to the orbital frame, w_BI_B − R_BO w_OI_O [rad/s] (the caller has R_BO and the orbit's rate).
+  /// T_sources_B_Nm: this step's torque of every disturbance source in kDisturbances' order (empty:
+  /// zeros, as at the final instant). sun_B, ν: the true Sun direction in B and the illuminated
+  /// fraction (read only with the Sun's columns).
   void Record(const LoopColumns& columns, double t_s, const Eigen::Vector3d& attitude_rad,
-              const Eigen::Vector3d& B_true_B_T, const ActuatorOutput* out, double* row,
-              std::span<const Eigen::Vector3d> T_sources_B_Nm = {}, const Eigen::Vector3d& sun_B = kNoSunDirection,
-              double illuminated_fraction = 1.0) const {
+              const Eigen::Vector3d& B_true_B_T, const Eigen::Vector3d& w_BO_B_rad_s, const ActuatorOutput* out,
+              double* row, std::span<const Eigen::Vector3d> T_sources_B_Nm = {},
+              const Eigen::Vector3d& sun_B = kNoSunDirection, double illuminated_fraction = 1.0) const {
     const auto put3 = [row](std::size_t slot, const Eigen::Vector3d& v) {
       row[slot] = v.x();
       row[slot + 1] = v.y();
@@ -175,6 +179,9 @@ struct Loop {
         put3(columns.T_sources + 3 * i, T_sources_B_Nm.empty() ? Eigen::Vector3d::Zero() : T_sources_B_Nm[i]);
       }
     }
+    const QuaternionWxyz q = ToScalarFirst(body.q_IB);
+    for (std::size_t i = 0; i < q.size(); ++i) row[columns.q_IB + i] = q[i];
+    put3(columns.w_BO, w_BO_B_rad_s);
     if (columns.mode) row[columns.mode_index] = static_cast<double>(mode());
   }
 };
