@@ -170,7 +170,7 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
     return L;
   }
   L.field = OnboardField::kModel;
-  L.B_model_I = b.environment.ModelField_I(lc.model, "loops[" + std::to_string(index) + "].model.model");
+  L.B_model_I = B_reference_I;  // the model the estimator references (looked up above)
   const FieldSource& source = b.environment.SourceOf(L.B_model_I);
   L.metrics.metrics.model_label = source.Label();
   L.metrics.metrics.model_file = source.file();
