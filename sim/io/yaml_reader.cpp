@@ -1,5 +1,6 @@
 #include "yaml_reader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -130,7 +131,8 @@ void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& set_flags,
     for (std::size_t i = 0; i < parts.size(); ++i) {
       const KeyPart part = ParseKeyPart(parts[i], flag);
       const bool last = i + 1 == parts.size();
-      path += (path.empty() ? "" : ".") + ClipForMessage(part.name);
+      if (!path.empty()) path += '.';
+      path += ClipForMessage(part.name);
       if (last && part.indices.empty()) {
         cur[part.name] = value;
         break;
@@ -150,7 +152,9 @@ void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& set_flags,
                            std::to_string(index) + " is outside " +
                            (cur.size() == 0 ? std::string("an empty list") : "0.." + std::to_string(cur.size() - 1)));
         }
-        path += "[" + std::to_string(index) + "]";
+        path += '[';  // appended piecewise: "[" + to_string(…) trips a false -Wrestrict in GCC 12
+        path += std::to_string(index);
+        path += ']';
         if (last && j + 1 == part.indices.size()) {
           cur[index] = value;
         } else {
@@ -196,6 +200,14 @@ std::string YamlReader::Location(const std::string& key, const YAML::Node& node)
   }
   if (mark.is_null() || mark.line < 0) return source_->file;
   return source_->file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+YamlReader::YamlReader(AnyNode, YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {}
+
+void YamlReader::FailHere(const std::string& rule) const {
+  throw InputError(Location("", node_) + ": " + (path_.empty() ? "document" : ClipForMessage(path_)) + " = " +
+                   Describe(node_) + ": " + rule);
 }
 
 void YamlReader::Fail(const std::string& key, const std::string& rule) const {
@@ -375,6 +387,42 @@ std::vector<YamlReader> YamlReader::List(const std::string& key) {
     out.emplace_back(n[i], KeyPath(key) + "[" + std::to_string(i) + "]", source_);
   }
   return out;
+}
+
+std::vector<YamlReader> YamlReader::Elements(const std::string& key, const std::string& rule) {
+  const YAML::Node n = Child(key);
+  std::vector<YamlReader> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) Fail(key, rule);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.push_back(YamlReader(AnyNode{}, n[i], KeyPath(key) + "[" + std::to_string(i) + "]", source_));
+  }
+  return out;
+}
+
+std::vector<std::string> YamlReader::Keys() {
+  std::vector<std::string> keys;
+  if (!node_.IsMap()) return keys;
+  for (const auto& kv : node_) {
+    keys.push_back(kv.first.Scalar());
+    used_.insert(keys.back());
+  }
+  return keys;
+}
+
+void YamlReader::RequireOnlyKeys(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) FailHere("must be a map");
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::vector<std::string> sorted = allowed;
+    std::sort(sorted.begin(), sorted.end());
+    std::string list;
+    for (const auto& a : sorted) list += (list.empty() ? "" : ", ") + a;
+    // The location is the misspelt key's, not its value's.
+    throw InputError(Location(key, kv.first) + ": " + ClipForMessage(KeyPath(key)) + " = " + Describe(kv.second) +
+                     ": unknown key (allowed: " + list + ")");
+  }
 }
 
 void YamlReader::RejectUnknownKeys(const std::map<std::string, std::string>& only_when) const {

@@ -92,6 +92,25 @@ class YamlReader {
   YamlReader Section(const std::string& key);
   /// Elements of a sequence, each as a reader (for lists of maps).
   std::vector<YamlReader> List(const std::string& key);
+  /// Elements of a sequence whatever each one is (a scalar, a list or a map), each as a reader of
+  /// that element at path `key[i]`: for lists that mix plain values and maps (a Monte Carlo
+  /// `choice`). An absent key gives none; anything but a sequence fails with `rule`.
+  std::vector<YamlReader> Elements(const std::string& key, const std::string& rule);
+
+  /// The keys of this map in document order (none when it is not a map); each counts as read.
+  std::vector<std::string> Keys();
+  /// The node this reader reads, for a caller that passes it on as YAML text (a Monte Carlo group's
+  /// overrides) or reads an element of Elements() itself.
+  const YAML::Node& node() const { return node_; }
+  /// Where this node (given a key: that key's value) is: "file:line:column", or the --set flag that
+  /// gave it.
+  std::string Position(const std::string& key = "") const {
+    return key.empty() ? Location("", node_) : Location(key, Lookup(key));
+  }
+  /// Before anything is read: fails unless this node is a map whose keys are all in `allowed`,
+  /// naming the first other key and listing the allowed ones. For maps whose keys decide how the
+  /// rest is read (a dispersion's one distribution), where a misspelt key must be named first.
+  void RequireOnlyKeys(const std::vector<std::string>& allowed) const;
 
   /// Rejects every key of this map that no getter asked for. Call after reading a section.
   /// `only_when` names keys that belong to another case of the section (key → "type: keplerian"): they
@@ -100,6 +119,8 @@ class YamlReader {
 
   /// Throws InputError "<location>: <path.key> = <value>: <rule>".
   [[noreturn]] void Fail(const std::string& key, const std::string& rule) const;
+  /// Throws InputError "<location>: <path> = <value>: <rule>" about this node itself.
+  [[noreturn]] void FailHere(const std::string& rule) const;
   /// Fails at a key below this section: `dotted` may name nested keys and list elements
   /// ("model.degree", "loops[1].name"); the location is the deepest node of that path that exists.
   [[noreturn]] void FailAt(const std::string& dotted, const std::string& rule) const;
@@ -110,6 +131,8 @@ class YamlReader {
   const std::string& path() const { return path_; }
 
  private:
+  struct AnyNode {};  // Elements(): a reader of a list element, which need not be a map
+  YamlReader(AnyNode, YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source);
   YAML::Node Child(const std::string& key);  // marks the key as used
   YAML::Node Lookup(const std::string& key) const;
   std::string KeyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -22,113 +23,74 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Error context for one node of the mc file: "file:line:col: path = value: rule". The scenario's
-// YamlReader cannot read the mixed scalar/map lists of `choice`, hence this small local twin.
-struct Where {
-  const std::string& file;
-  std::string path;
-  YAML::Node node;     // undefined for an absent key
-  YAML::Mark mark;     // the node's position, or its parent's when it is absent
-
-  std::string Location() const {  // the path clipped: messages quote at most 80 bytes of it
-    if (mark.is_null() || mark.line < 0) return ClipForMessage(file);
-    return ClipForMessage(file) + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-  }
-  [[noreturn]] void Fail(const std::string& rule) const {
-    std::string value = node.IsScalar() ? ClipForMessage(node.Scalar()) : node.IsDefined() && !node.IsNull() ? "(…)" : "(empty)";
-    throw InputError(Location() + ": " + ClipForMessage(path) + " = " + value + ": " + rule);
-  }
-  // Const lookups: yaml-cpp's non-const operator[] would insert the key, or give a node that throws.
-  Where Child(const std::string& key) const {
-    const YAML::Node& self = node;
-    YAML::Node child = self.IsMap() ? self[key] : YAML::Node(YAML::NodeType::Undefined);
-    if (!child.IsDefined()) return {file, Join(key), YAML::Node(YAML::NodeType::Undefined), mark};
-    return {file, Join(key), child, child.Mark()};
-  }
-  Where Item(std::size_t i) const {
-    const YAML::Node& self = node;
-    const YAML::Node item = self[i];
-    return {file, path + "[" + std::to_string(i) + "]", item, item.Mark()};
-  }
-  bool Has(const std::string& key) const {
-    const Where c = Child(key);
-    return c.node.IsDefined() && !c.node.IsNull();
-  }
-  std::string Join(const std::string& key) const { return path.empty() ? key : path + "." + key; }
-
-  double Number() const {
-    double v = 0.0;
-    if (!IsNumberScalar(node) || !YAML::convert<double>::decode(node, v) || std::isnan(v)) {
-      Fail("must be a number" + YamlTypeNote(node, IsNumberScalar));
-    }
-    return v;
-  }
-  std::string Text() const {
-    if (!IsTextScalar(node) || node.Scalar().empty()) Fail("must be a non-empty text" + YamlTypeNote(node, IsTextScalar));
-    return node.Scalar();
-  }
-  void RequireMap(const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) Fail("must be a map");
-    for (const auto& kv : node) {
-      const std::string k = kv.first.Scalar();
-      if (!allowed.contains(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Where at_key = Child(k);
-        at_key.mark = kv.first.Mark();  // point at the misspelt key, not its value
-        at_key.Fail("unknown key (allowed: " + list + ")");  // Fail clips the key
-      }
-    }
-  }
-};
-
-// A YAML value as runs.csv shows it: scalars as written, sequences in flow style ([1, 2, 3]).
-std::string ValueText(const Where& w) {
-  if (w.node.IsScalar()) return w.node.Scalar();
-  if (w.node.IsSequence()) {
+// A YAML value as runs.csv shows it: scalars as written, sequences in flow style ([1, 2, 3]);
+// nothing for a map.
+std::optional<std::string> ValueText(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  if (n.IsSequence()) {
     YAML::Emitter e;
-    e << YAML::Flow << w.node;
-    return e.c_str();
+    e << YAML::Flow << n;
+    return std::string(e.c_str());
   }
-  w.Fail("must be a scalar or a list of scalars");
+  return std::nullopt;
 }
 
 // A YAML value as `--set` text, which the scenario parses again: a quoted or tagged scalar keeps its
 // quotes or tag, so that the scenario's type rule sees what the file said ("100" stays text).
-std::string OverrideText(const Where& w) {
-  if (!w.node.IsScalar() || w.node.Tag() == "?") return ValueText(w);
-  if (w.node.Tag() == "!") {  // quoted: single quotes, an embedded ' doubled
+std::optional<std::string> OverrideText(const YAML::Node& n) {
+  if (!n.IsScalar() || n.Tag() == "?") return ValueText(n);
+  if (n.Tag() == "!") {  // quoted: single quotes, an embedded ' doubled
     std::string quoted = "'";
-    for (char c : w.node.Scalar()) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+    for (char c : n.Scalar()) quoted += c == '\'' ? std::string("''") : std::string(1, c);
     return quoted + "'";
   }
-  return YamlTagText(w.node) + " " + w.node.Scalar();
+  return YamlTagText(n) + " " + n.Scalar();
 }
 
-ChoiceValue ReadChoiceValue(const Where& w, const std::string& key) {
+const char* const kScalarRule = "must be a scalar or a list of scalars";
+
+// A required non-empty text: the Monte Carlo spec's file names, labels and keys.
+std::string RequiredText(YamlReader& r, const std::string& key) {
+  const std::string t = r.String(key, "");
+  if (t.empty()) r.Fail(key, "must be a non-empty text");
+  return t;
+}
+
+// One value of a choice or grid: a plain value of the entry's `key`, or a {label, set} group.
+ChoiceValue ReadChoiceValue(YamlReader& item, const std::string& key) {
   ChoiceValue v;
-  if (w.node.IsMap()) {
-    w.RequireMap({"label", "set"});
-    if (!w.Has("label")) w.Fail("a group of overrides needs a label (it is what runs.csv records)");
-    v.label = w.Child("label").Text();
-    const Where set = w.Child("set");
-    if (!set.node.IsMap() || set.node.size() == 0) set.Fail("must be a non-empty map of dotted keys to values");
-    for (const auto& kv : set.node) {
-      v.overrides.push_back(kv.first.Scalar() + "=" + OverrideText(set.Child(kv.first.Scalar())));
+  if (item.node().IsMap()) {
+    item.RequireOnlyKeys({"label", "set"});
+    if (!item.Has("label")) item.FailHere("a group of overrides needs a label (it is what runs.csv records)");
+    v.label = RequiredText(item, "label");
+    const std::string set_rule = "must be a non-empty map of dotted keys to values";
+    if (!item.Has("set")) item.Fail("set", set_rule);
+    YamlReader set = item.Section("set");
+    const std::vector<std::string> keys = set.Keys();
+    if (keys.empty()) item.Fail("set", set_rule);
+    for (const std::string& k : keys) {
+      const std::optional<std::string> text = OverrideText(set.node()[k]);
+      if (!text) set.Fail(k, kScalarRule);
+      v.overrides.push_back(k + "=" + *text);
     }
     return v;
   }
-  if (key.empty()) w.Fail("a plain value needs the entry's `key` (or give {label, set: {key: value, …}})");
-  v.label = ValueText(w);
-  v.overrides.push_back(key + "=" + OverrideText(w));
+  if (key.empty()) item.FailHere("a plain value needs the entry's `key` (or give {label, set: {key: value, …}})");
+  const std::optional<std::string> label = ValueText(item.node()), text = OverrideText(item.node());
+  if (!label || !text) item.FailHere(kScalarRule);
+  v.label = *label;
+  v.overrides.push_back(key + "=" + *text);
   return v;
 }
 
-int ReadSize(const Where& w) {
-  if (!w.Has("size")) return 1;
-  const double n = w.Child("size").Number();
-  if (n != std::floor(n) || n < 1 || n > 16) w.Child("size").Fail("must be a whole number in [1, 16]");
-  return static_cast<int>(n);
+// A whole number in [lo, hi]; `fallback` when the key is absent.
+long long WholeNumber(YamlReader& r, const std::string& key, long long fallback, long long lo, long long hi) {
+  if (!r.Has(key)) return fallback;
+  const double n = r.Number(key, 0.0);
+  if (n != std::floor(n) || n < static_cast<double>(lo) || n > static_cast<double>(hi)) {
+    r.Fail(key, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<long long>(n);
 }
 
 double NormalMass(double mean, double sd, double lo, double hi) {
@@ -136,104 +98,110 @@ double NormalMass(double mean, double sd, double lo, double hi) {
   return cdf(hi) - cdf(lo);
 }
 
-Dispersion ReadDispersion(const Where& w) {
-  static const std::set<std::string> kKinds = {"uniform", "normal", "choice", "grid", "date_uniform", "tle_catalog"};
-  w.RequireMap({"key", "name", "uniform", "normal", "choice", "grid", "date_uniform", "tle_catalog"});
+Dispersion ReadDispersion(YamlReader& w, const std::string& spec_path) {
+  static const std::vector<std::string> kKinds = {"choice", "date_uniform", "grid", "normal", "tle_catalog", "uniform"};
+  std::vector<std::string> allowed = kKinds;
+  allowed.insert(allowed.end(), {"key", "name"});
+  w.RequireOnlyKeys(allowed);
   Dispersion d;
-  d.location = w.Location();
-  if (w.Has("key")) d.key = w.Child("key").Text();
+  d.location = w.Position();
+  if (w.Has("key")) d.key = RequiredText(w, "key");
   std::string kind;
   for (const auto& k : kKinds) {
     if (!w.Has(k)) continue;
-    if (!kind.empty()) w.Child(k).Fail("an entry has exactly one distribution (also has " + kind + ")");
+    if (!kind.empty()) w.Fail(k, "an entry has exactly one distribution (also has " + kind + ")");
     kind = k;
   }
-  if (kind.empty()) w.Fail("needs one distribution: uniform, normal, choice, grid, date_uniform or tle_catalog");
-  const Where s = w.Child(kind);
+  if (kind.empty()) w.FailHere("needs one distribution: uniform, normal, choice, grid, date_uniform or tle_catalog");
   if (kind != "choice" && kind != "grid" && kind != "tle_catalog" && d.key.empty()) {
-    w.Fail("needs `key`, the dotted scenario key it sets");
+    w.FailHere("needs `key`, the dotted scenario key it sets");
   }
-  if (kind == "uniform") {
-    d.kind = DispersionKind::kUniform;
-    s.RequireMap({"min", "max", "size"});
-    d.min = s.Child("min").Number();
-    d.max = s.Child("max").Number();
-    if (!(std::isfinite(d.min) && std::isfinite(d.max) && d.min < d.max)) s.Child("max").Fail("must be finite and > min");
-    d.size = ReadSize(s);
-  } else if (kind == "normal") {
-    d.kind = DispersionKind::kNormal;
-    s.RequireMap({"mean", "std", "min", "max", "size"});
-    d.mean = s.Child("mean").Number();
-    d.std_dev = s.Child("std").Number();
-    if (!(std::isfinite(d.mean))) s.Child("mean").Fail("must be finite");
-    if (!(std::isfinite(d.std_dev) && d.std_dev > 0)) s.Child("std").Fail("must be finite and > 0");
-    d.min = s.Has("min") ? s.Child("min").Number() : -INFINITY;
-    d.max = s.Has("max") ? s.Child("max").Number() : INFINITY;
-    if (!(d.min < d.max)) s.Child("max").Fail("must be > min");
-    // Truncation redraws; a window holding almost none of the distribution is a spec mistake.
-    if (NormalMass(d.mean, d.std_dev, d.min, d.max) < 0.01) {
-      s.Fail("the truncation [min, max] keeps less than 1 % of the normal distribution");
-    }
-    d.size = ReadSize(s);
-  } else if (kind == "date_uniform") {
-    d.kind = DispersionKind::kDateUniform;
-    s.RequireMap({"from", "to"});
-    try {
-      d.from = ParseUtcIso8601(s.Child("from").Text(), "from");
-      d.to = ParseUtcIso8601(s.Child("to").Text(), "to");
-    } catch (const InputError&) {
-      s.Fail("from/to must be UTC ISO-8601 dates such as 2015-01-01 or 2015-01-01T00:00:00Z");
-    }
-    if (!(d.from.seconds_since_j2000 < d.to.seconds_since_j2000)) s.Child("to").Fail("must be after from");
-  } else if (kind == "tle_catalog") {
-    // Every entry of a TLE file (orbits/tle.hpp), as a choice (or with grid: true, a grid) of groups
-    // {orbit.type: tle, orbit.tle_file: FILE, orbit.tle_name: NAME}; FILE is relative to this file.
-    // Each entry is checked here once (its name, and that SGP4 accepts it: no deep-space set), and
-    // only the first is tried against the whole scenario (Probes): the entries differ in nothing
-    // else, and trying each would read the scenario and the catalogue once per entry.
-    s.RequireMap({"file", "grid"});
-    d.kind = s.Has("grid") && s.Child("grid").Text() == "true" ? DispersionKind::kGrid : DispersionKind::kChoice;
-    d.from_tle_catalog = true;
-    fs::path path(s.Child("file").Text());
-    if (path.is_relative()) path = fs::path(w.file).parent_path() / path;
-    // The absolute path the runs' overrides name: the catalogue is parsed once for all of them.
-    const std::string absolute = fs::absolute(path).lexically_normal().string();
-    std::shared_ptr<const TleCatalog> catalog;
-    try {
-      catalog = ReadTleCatalog(absolute);
-    } catch (const InputError& e) {
-      s.Child("file").Fail(e.what());
-    }
-    const std::string file_override = "orbit.tle_file='" + absolute + "'";
-    std::set<std::string_view> labels;
-    d.values.reserve(catalog->entries.size());
-    for (const TwoLineElements& t : catalog->entries) {
-      const std::string entry = ClipForMessage(catalog->path) + ":" + std::to_string(t.line_number) + " " +
-                                QuoteForMessage(t.name);
-      if (t.name.empty() || t.name.find_first_of(",\"'\t") != std::string::npos || !labels.insert(t.name).second) {
-        s.Child("file").Fail("entry " + entry + ": tle_catalog needs unique, non-empty names without , \" or '");
-      }
-      try {
-        const Sgp4 sgp4(t, entry);
-      } catch (const InputError& e) {
-        s.Child("file").Fail(e.what());
-      }
-      d.values.push_back({t.name, {"orbit.type=tle", file_override, "orbit.tle_name='" + t.name + "'"}});
-    }
-    if (!w.Has("name")) d.name = "tle_name";
-  } else {
+  if (kind == "choice" || kind == "grid") {
     d.kind = kind == "grid" ? DispersionKind::kGrid : DispersionKind::kChoice;
-    if (!s.node.IsSequence() || s.node.size() == 0) s.Fail("must be a non-empty list of values or {label, set} groups");
+    const std::string rule = "must be a non-empty list of values or {label, set} groups";
+    std::vector<YamlReader> items = w.Elements(kind, rule);
+    if (items.empty()) w.Fail(kind, rule);
     std::set<std::string> labels;
-    for (std::size_t i = 0; i < s.node.size(); ++i) {
-      d.values.push_back(ReadChoiceValue(s.Item(i), d.key));
-      if (!labels.insert(d.values.back().label).second) s.Item(i).Fail("duplicate label");
+    for (YamlReader& item : items) {
+      d.values.push_back(ReadChoiceValue(item, d.key));
+      if (!labels.insert(d.values.back().label).second) item.FailHere("duplicate label");
+    }
+  } else {
+    YamlReader s = w.Section(kind);
+    if (kind == "uniform") {
+      d.kind = DispersionKind::kUniform;
+      s.RequireOnlyKeys({"min", "max", "size"});
+      d.min = s.RequiredNumber("min");
+      d.max = s.RequiredNumber("max");
+      if (!(std::isfinite(d.min) && std::isfinite(d.max) && d.min < d.max)) s.Fail("max", "must be finite and > min");
+      d.size = static_cast<int>(WholeNumber(s, "size", 1, 1, 16));
+    } else if (kind == "normal") {
+      d.kind = DispersionKind::kNormal;
+      s.RequireOnlyKeys({"mean", "std", "min", "max", "size"});
+      d.mean = s.RequiredNumber("mean");
+      d.std_dev = s.RequiredNumber("std");
+      if (!(std::isfinite(d.mean))) s.Fail("mean", "must be finite");
+      if (!(std::isfinite(d.std_dev) && d.std_dev > 0)) s.Fail("std", "must be finite and > 0");
+      d.min = s.Number("min", -INFINITY);
+      d.max = s.Number("max", INFINITY);
+      if (!(d.min < d.max)) s.Fail("max", "must be > min");
+      // Truncation redraws; a window holding almost none of the distribution is a spec mistake.
+      if (NormalMass(d.mean, d.std_dev, d.min, d.max) < 0.01) {
+        s.FailHere("the truncation [min, max] keeps less than 1 % of the normal distribution");
+      }
+      d.size = static_cast<int>(WholeNumber(s, "size", 1, 1, 16));
+    } else if (kind == "date_uniform") {
+      d.kind = DispersionKind::kDateUniform;
+      s.RequireOnlyKeys({"from", "to"});
+      try {
+        d.from = ParseUtcIso8601(RequiredText(s, "from"), "from");
+        d.to = ParseUtcIso8601(RequiredText(s, "to"), "to");
+      } catch (const InputError&) {
+        s.FailHere("from/to must be UTC ISO-8601 dates such as 2015-01-01 or 2015-01-01T00:00:00Z");
+      }
+      if (!(d.from.seconds_since_j2000 < d.to.seconds_since_j2000)) s.Fail("to", "must be after from");
+    } else {  // tle_catalog
+      // Every entry of a TLE file (orbits/tle.hpp), as a choice (or with grid: true, a grid) of groups
+      // {orbit.type: tle, orbit.tle_file: FILE, orbit.tle_name: NAME}; FILE is relative to this file.
+      // Each entry is checked here once (its name, and that SGP4 accepts it: no deep-space set), and
+      // only the first is tried against the whole scenario (Probes): the entries differ in nothing
+      // else, and trying each would read the scenario and the catalogue once per entry.
+      s.RequireOnlyKeys({"file", "grid"});
+      d.kind = s.Bool("grid", false) ? DispersionKind::kGrid : DispersionKind::kChoice;
+      d.from_tle_catalog = true;
+      fs::path path(RequiredText(s, "file"));
+      if (path.is_relative()) path = fs::path(spec_path).parent_path() / path;
+      // The absolute path the runs' overrides name: the catalogue is parsed once for all of them.
+      const std::string absolute = fs::absolute(path).lexically_normal().string();
+      std::shared_ptr<const TleCatalog> catalog;
+      try {
+        catalog = ReadTleCatalog(absolute);
+      } catch (const InputError& e) {
+        s.Fail("file", e.what());
+      }
+      const std::string file_override = "orbit.tle_file='" + absolute + "'";
+      std::set<std::string_view> labels;
+      d.values.reserve(catalog->entries.size());
+      for (const TwoLineElements& t : catalog->entries) {
+        const std::string entry = ClipForMessage(catalog->path) + ":" + std::to_string(t.line_number) + " " +
+                                  QuoteForMessage(t.name);
+        if (t.name.empty() || t.name.find_first_of(",\"'\t") != std::string::npos || !labels.insert(t.name).second) {
+          s.Fail("file", "entry " + entry + ": tle_catalog needs unique, non-empty names without , \" or '");
+        }
+        try {
+          const Sgp4 sgp4(t, entry);
+        } catch (const InputError& e) {
+          s.Fail("file", e.what());
+        }
+        d.values.push_back({t.name, {"orbit.type=tle", file_override, "orbit.tle_name='" + t.name + "'"}});
+      }
+      if (!w.Has("name")) d.name = "tle_name";
     }
   }
-  d.name = w.Has("name") ? w.Child("name").Text() : d.name.empty() ? d.key : d.name;
-  if (d.name.empty()) w.Fail("a choice/grid of groups needs a `name` (its runs.csv column)");
+  d.name = w.Has("name") ? RequiredText(w, "name") : d.name.empty() ? d.key : d.name;
+  if (d.name.empty()) w.FailHere("a choice/grid of groups needs a `name` (its runs.csv column)");
   for (char c : d.name) {
-    if (c == ',' || c == '"' || c == '\n' || c == '\t') w.Child("name").Fail("must not contain , \" tab or newline");
+    if (c == ',' || c == '"' || c == '\n' || c == '\t') w.Fail("name", "must not contain , \" tab or newline");
   }
   return d;
 }
@@ -315,56 +283,51 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   const std::string file = ClipForMessage(path);  // messages quote at most 80 bytes of the path
   const YAML::Node root = ParseYamlDocument(text, file);
   RejectDuplicateKeys(root, file);
-  const Where top{path, "", root, root.Mark()};
-  top.RequireMap({"base", "runs", "seed", "set", "dispersions"});
+  YamlReader top(root.IsMap() ? root : YAML::Node(YAML::NodeType::Undefined), "",
+                 std::make_shared<const YamlSource>(YamlSource{file, {}}));
+  if (!root.IsMap()) throw InputError(file + ": a campaign spec must be a YAML map (base, runs, seed, set, dispersions)");
+  top.RequireOnlyKeys({"base", "runs", "seed", "set", "dispersions"});
   CampaignSpec spec;
   spec.config_path = path;
 
-  if (!top.Has("base")) top.Child("base").Fail("is required (the `magsim run` scenario the campaign disperses)");
-  const fs::path base = top.Child("base").Text();
+  if (!top.Has("base")) top.Fail("base", "is required (the `magsim run` scenario the campaign disperses)");
+  const fs::path base = RequiredText(top, "base");
   spec.base_path = base.is_absolute() ? base.string() : (fs::path(path).parent_path() / base).lexically_normal().string();
 
-  const std::string runs_range = "[1, " + std::to_string(kMaxCampaignRuns) + "]";
   if (runs) {
     if (*runs < 1 || *runs > kMaxCampaignRuns) {
-      throw InputError("--runs " + std::to_string(*runs) + ": must be a whole number in " + runs_range);
+      throw InputError("--runs " + std::to_string(*runs) + ": must be a whole number in [1, " +
+                       std::to_string(kMaxCampaignRuns) + "]");
     }
     spec.runs = *runs;
   } else {
-    if (!top.Has("runs")) top.Child("runs").Fail("is required (or give --runs)");
-    const double n = top.Child("runs").Number();
-    if (n != std::floor(n) || n < 1 || n > static_cast<double>(kMaxCampaignRuns)) {
-      top.Child("runs").Fail("must be a whole number in " + runs_range);
-    }
-    spec.runs = static_cast<long long>(n);
+    if (!top.Has("runs")) top.Fail("runs", "is required (or give --runs)");
+    spec.runs = WholeNumber(top, "runs", 0, 1, kMaxCampaignRuns);
   }
-  if (!top.Has("seed")) top.Child("seed").Fail("is required (the master seed; every run's seed derives from it)");
+  if (!top.Has("seed")) top.Fail("seed", "is required (the master seed; every run's seed derives from it)");
   {
-    const Where s = top.Child("seed");
-    const std::string t = s.Text();
-    if (!IsNumberScalar(s.node) || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 18) {
-      s.Fail("must be a whole number in [0, 1e18)");
+    const YAML::Node& seed = top.node()["seed"];
+    const std::string t = IsNumberScalar(seed) ? seed.Scalar() : std::string();
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 18) {
+      top.Fail("seed", "must be a whole number in [0, 1e18)" + YamlTypeNote(seed, IsNumberScalar));
     }
     spec.seed = std::stoull(t);
+    top.Number("seed", 0.0);  // counts the key as read
   }
-  if (top.Has("set")) {
-    const Where s = top.Child("set");
-    if (!s.node.IsSequence()) s.Fail("must be a list of \"dotted.key=VALUE\" texts, as for --set");
-    for (std::size_t i = 0; i < s.node.size(); ++i) {
-      const std::string flag = s.Item(i).Text();
-      if (flag.find('=') == std::string::npos || flag.front() == '=') s.Item(i).Fail("expected \"dotted.key=VALUE\"");
-      spec.fixed_overrides.push_back(flag);
-    }
+  for (YamlReader& item : top.Elements("set", "must be a list of \"dotted.key=VALUE\" texts, as for --set")) {
+    const std::string flag = IsTextScalar(item.node()) ? item.node().Scalar() : std::string();
+    if (flag.find('=') == std::string::npos || flag.front() == '=') item.FailHere("expected \"dotted.key=VALUE\"");
+    spec.fixed_overrides.push_back(flag);
   }
   spec.fixed_overrides.insert(spec.fixed_overrides.end(), cli_overrides.begin(), cli_overrides.end());
 
-  if (top.Has("dispersions")) {
-    const Where list = top.Child("dispersions");
-    if (!list.node.IsSequence()) list.Fail("must be a list of {key, <distribution>} entries");
+  {
     std::set<std::string> names;
-    for (std::size_t i = 0; i < list.node.size(); ++i) {
-      spec.dispersions.push_back(ReadDispersion(list.Item(i)));
-      if (!names.insert(spec.dispersions.back().name).second) list.Item(i).Fail("duplicate name " + QuoteForMessage(spec.dispersions.back().name));
+    for (YamlReader& entry : top.Elements("dispersions", "must be a list of {key, <distribution>} entries")) {
+      spec.dispersions.push_back(ReadDispersion(entry, path));
+      if (!names.insert(spec.dispersions.back().name).second) {
+        entry.FailHere("duplicate name " + QuoteForMessage(spec.dispersions.back().name));
+      }
     }
   }
 
@@ -414,7 +377,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
         if (what.rfind("--set " + ClipForMessage(o) + ":", 0) == 0) throw rejected(i, e);
       }
     }
-    throw InputError(top.Child("base").Location() + ": base scenario " + ClipForMessage(spec.base_path) +
+    throw InputError(top.Position("base") + ": base scenario " + ClipForMessage(spec.base_path) +
                      " (with the first value of every dispersion): " + what);
   }
   for (const auto& loop : base_config.loops) spec.loop_names.push_back(loop.name);

@@ -834,7 +834,7 @@ TEST(StrictYaml, TagsOtherThanTheStandardOnesAreRefused) {
   ExpectExit2(Magsim("run " + ShellQuote(tagged) + " --check", dir), "tag tag:example.com,2000:thing on a scalar", "%TAG");
   // The mc and study readers apply the same rules.
   const std::string mc = dir.Write("mc.yaml", McText("dispersions:\n  - {key: orbit.raan_deg, uniform: {min: !!str 0, max: 1}}\n"));
-  ExpectExit2(Magsim("mc " + mc + " --output " + dir.File("o"), dir), "min = 0: must be a number (the tag !!str", "mc");
+  ExpectExit2(Magsim("mc " + mc + " --output " + dir.File("o"), dir), "min = !!str 0: must be a number (the tag !!str", "mc");
   const std::string mc_seed = dir.Write("mc_seed.yaml", "base: " + kPaperConfig + "\nruns: 2\nseed: \"7\"\n");
   ExpectExit2(Magsim("mc " + mc_seed + " --output " + dir.File("o"), dir), "seed = 7: must be a whole number", "mc seed");
   const std::string mc_choice = dir.Write("mc_choice.yaml", McText("dispersions:\n  - {key: orbit.raan_deg, choice: [\"60\", 120]}\n"));

@@ -1,5 +1,6 @@
-# tests for sim/io/: number text, progress, signals, replaced output directories
+# tests for sim/io/: number text, the strict YAML reader, progress, signals, replaced output directories
 magsim_add_test(general_format_test general_format_test.cpp LIBS magsim_cli)
+magsim_add_test(yaml_reader_test yaml_reader_test.cpp LIBS magsim_io)
 magsim_add_test(progress_test progress_test.cpp LIBS magsim_cli)
 magsim_add_test(interrupt_test interrupt_test.cpp LIBS magsim_cli)
 add_dependencies(interrupt_test magsim)  # runs the built binary

@@ -292,7 +292,8 @@ TEST_F(MonteCarlo, DispersedValuesReachTheSimulation) {
   EXPECT_FALSE(fs::exists(dir_ / "run" / "logs" / "run_1"));           // logs only where asked
 }
 
-// Bad specs fail at load time with file:line:col, the key path and the rule.
+// Bad specs fail at load time with file:line:col, the key path, the value as the scenario reader
+// quotes it (a map in flow style) and the rule.
 TEST_F(MonteCarlo, BadDispersionSpecsAreRejectedWithTheKeyPath) {
   const auto message = [&](const std::string& dispersions, const std::vector<std::string>& sets = {}) {
     try {
@@ -308,13 +309,13 @@ TEST_F(MonteCarlo, BadDispersionSpecsAreRejectedWithTheKeyPath) {
   EXPECT_EQ(message("  - {key: orbit.raan_deg, uniform: {min: 10, max: 10}}\n"),
             file + ":6:51: dispersions[0].uniform.max = 10: must be finite and > min");
   EXPECT_EQ(message("  - {key: orbit.raan_deg, normal: {mean: 0, std: 1, min: 5, max: 9}}\n"),
-            file + ":6:35: dispersions[0].normal = (…): the truncation [min, max] keeps less than 1 % of the normal "
+            file + ":6:35: dispersions[0].normal = {mean: 0, std: 1, min: 5, max: 9}: the truncation [min, max] keeps less than 1 % of the normal "
                    "distribution");
   EXPECT_EQ(message("  - {key: orbit.raan_deg, gaussian: {mean: 0}}\n"),
-            file + ":6:27: dispersions[0].gaussian = (…): unknown key (allowed: choice, date_uniform, grid, key, "
+            file + ":6:27: dispersions[0].gaussian = {mean: 0}: unknown key (allowed: choice, date_uniform, grid, key, "
                    "name, normal, tle_catalog, uniform)");
   EXPECT_EQ(message("  - grid: [{set: {orbit.inclination_deg: 45}}]\n"),
-            file + ":6:12: dispersions[0].grid[0] = (…): a group of overrides needs a label (it is what runs.csv "
+            file + ":6:12: dispersions[0].grid[0] = {set: {orbit.inclination_deg: 45}}: a group of overrides needs a label (it is what runs.csv "
                    "records)");
   // Unknown scenario key and an out-of-range value: the scenario's own message, inside the entry's.
   const std::string unknown = message("  - {key: orbit.raan_degg, uniform: {min: 0, max: 360}}\n");
@@ -337,7 +338,7 @@ TEST_F(MonteCarlo, CliRejectsABadSpecWithoutWritingOutputs) {
                           " 2>" + (dir_ / "err.txt").string();
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
-  EXPECT_NE(ReadFile(dir_ / "err.txt").find("dispersions[0].uniform.max = (empty): must be a number"), std::string::npos)
+  EXPECT_NE(ReadFile(dir_ / "err.txt").find("dispersions[0].uniform.max = (empty): is required"), std::string::npos)
       << ReadFile(dir_ / "err.txt");
   EXPECT_FALSE(fs::exists(out));
 }
