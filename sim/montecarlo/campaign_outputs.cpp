@@ -127,12 +127,12 @@ void WriteLoopPenalties(JsonWriter& j, const Table& t, const std::vector<std::si
   j.EndObject();
 }
 
-// Per loop of runs.csv: how often it failed to converge, the distribution of its settle time and
-// time in tolerance over the simulated runs, and its penalties against penalty.reference and the
-// ideal loop, whatever the loops are called.
-void WriteLoopStatistics(JsonWriter& j, const Table& t, const Roles& roles) {
+// Per loop of runs.csv, over the simulated runs among `rows` (every row, or one group's): how often it
+// failed to converge, the distribution of its settle time and time in tolerance, and its penalties
+// against penalty.reference and the ideal loop, whatever the loops are called.
+void WriteLoopStatistics(JsonWriter& j, const Table& t, const Roles& roles, const std::vector<std::size_t>& rows) {
   std::vector<std::size_t> simulated;
-  for (std::size_t r = 0; r < t.size(); ++r) {
+  for (std::size_t r : rows) {
     if (t.Get(r, "status") != "error") simulated.push_back(r);
   }
   const double n = static_cast<double>(simulated.size());
@@ -255,7 +255,9 @@ void WriteCampaignOutputs(const CampaignInfo& info, const std::string& header,
       .String("reference", R)
       .EndObject();
   WriteDetumbleTimes(j, t, header);
-  WriteLoopStatistics(j, t, roles);
+  std::vector<std::size_t> all_rows(t.size());
+  for (std::size_t r = 0; r < t.size(); ++r) all_rows[r] = r;
+  WriteLoopStatistics(j, t, roles, all_rows);
   if (has_penalties) {
     j.BeginObject("penalties").String("criterion", "runs whose " + A + " and " + R + " loops both ended with status ok "
                                                    "(finite states); other runs are excluded and counted by their status");
@@ -300,6 +302,7 @@ void WriteCampaignOutputs(const CampaignInfo& info, const std::string& header,
           .Integer("igrf_not_converged", igrf)
           .Integer("penalty_included", static_cast<long long>(ok_rows.size()));
       if (has_penalties) WritePenalties(j, t, ok_rows);
+      WriteLoopStatistics(j, t, roles, members[label]);  // every loop, as the top-level `loops`, over this group
       j.EndObject();
     }
     j.EndObject();
@@ -316,8 +319,6 @@ void WriteCampaignOutputs(const CampaignInfo& info, const std::string& header,
   if (has_penalties) {
     for (const auto& p : kPenalties) histograms.emplace_back(p, penalty_rows);
   }
-  std::vector<std::size_t> all_rows(t.size());
-  for (std::size_t r = 0; r < t.size(); ++r) all_rows[r] = r;
   for (const std::string& loop : roles.loops) {
     if (!t.HasColumn(loop + "_penalty_roll_pct")) continue;
     for (const auto& p : kPenalties) histograms.emplace_back(loop + "_" + p, all_rows);  // empty cells: not computed

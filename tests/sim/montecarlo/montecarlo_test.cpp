@@ -4,6 +4,7 @@
 // threads/shards/resume point; errors name file:line:col and the key path), the logged initial
 // state of the simulation itself, and Hyndman & Fan (1996) definition 7 for quantiles.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -443,6 +445,16 @@ TEST(MonteCarloTle, EditingTheTleFileChangesTheFingerprint) {
 namespace magsim::mc {
 namespace {
 
+// The `set:` block of a campaign that flies the paper maneuver for `duration_s` with three model
+// loops named deg1, deg3 and full (the penalty reference), logs off.
+std::string ThreeModelLoopsSet(int duration_s) {
+  return "set:\n  - duration_s=" + std::to_string(duration_s) +
+         "\n  - output.log_interval_s=0\n  - penalty.reference=full\n"
+         "  - \"loops=[{name: deg1, actuation: allocation, model: {model: IGRF12, kind: degree, degree: 1}}, "
+         "{name: deg3, actuation: allocation, model: {model: IGRF12, kind: degree, degree: 3}}, "
+         "{name: full, actuation: allocation, model: {model: IGRF12, kind: reference}}]\"\n";
+}
+
 // Loop names are data: a campaign whose three model loops are called deg1, deg3 and full (the
 // reference) gets, for each of deg1 and deg3, penalty columns and statistics, and per loop its
 // convergence and settle statistics. Truth: each run's penalty cells equal the penalties computed
@@ -450,11 +462,7 @@ namespace {
 // applied efforts), and the summary's counts are the rows' own.
 TEST_F(MonteCarlo, LoopsWithUserNamesGetPenaltiesAndStatistics) {
   const fs::path p = dir_ / "mc_names.yaml";
-  std::ofstream(p) << "base: " << kPaperConfig << "\nruns: 3\nseed: 5\n"
-                   << "set:\n  - duration_s=300\n  - output.log_interval_s=0\n  - penalty.reference=full\n"
-                   << "  - \"loops=[{name: deg1, actuation: allocation, model: {model: IGRF12, kind: degree, degree: 1}}, "
-                      "{name: deg3, actuation: allocation, model: {model: IGRF12, kind: degree, degree: 3}}, "
-                      "{name: full, actuation: allocation, model: {model: IGRF12, kind: reference}}]\"\n"
+  std::ofstream(p) << "base: " << kPaperConfig << "\nruns: 3\nseed: 5\n" << ThreeModelLoopsSet(300)
                    << "dispersions:\n  - {key: spacecraft.inertia_scale, uniform: {min: 0.95, max: 1.05}}\n";
   const CampaignSpec spec = LoadCampaignSpec(p.string());
   std::ifstream in;
@@ -504,6 +512,52 @@ TEST_F(MonteCarlo, LoopsWithUserNamesGetPenaltiesAndStatistics) {
   EXPECT_GE(included, 3u);  // penalties (headline), deg1's and deg3's
   const std::string histogram = ReadFile(dir_ / "run" / "histogram.csv");
   EXPECT_NE(histogram.find("\ndeg3_penalty_roll_pct,"), std::string::npos) << histogram;
+}
+
+// Every loop is broken down per group, not only the headline pair. Truth: recounted from runs.csv
+// in this test: per grid label, each loop's not-converged count is the rows' own, and the median of
+// deg3's roll penalty over a label's two runs is the mean of its two cells (type-7 quantile of two
+// values); the groups' counts add up to the campaign's.
+TEST_F(MonteCarlo, GroupsBreakDownEveryLoop) {
+  const fs::path p = dir_ / "mc_groups.yaml";
+  std::ofstream(p) << "base: " << kPaperConfig << "\nruns: 4\nseed: 9\n" << ThreeModelLoopsSet(200)
+                   << "dispersions:\n  - {key: spacecraft.inertia_scale, name: inertia, grid: [0.95, 1.05]}\n"
+                   << "  - {key: orbit.raan_deg, uniform: {min: 0, max: 10}}\n";
+  const CampaignSpec spec = LoadCampaignSpec(p.string());
+  std::ifstream in;
+  const std::vector<std::string> header = RunAndOpenRows(spec, in);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  std::map<std::string, std::vector<std::vector<std::string>>> by_label;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto f = SplitCsvLine(line);
+    by_label[f[column("inertia")]].push_back(f);
+  }
+  ASSERT_EQ(by_label.size(), 2u);
+  const YAML::Node summary = YAML::LoadFile((dir_ / "run" / "summary.json").string());
+  const YAML::Node groups = summary["groups"]["inertia"];
+  for (const char* loop : {"deg1", "deg3", "full"}) {
+    long long total = 0;
+    for (const auto& [label, rows] : by_label) {
+      ASSERT_EQ(rows.size(), 2u) << label;
+      const YAML::Node g = groups[label]["loops"][loop];
+      ASSERT_TRUE(g.IsMap()) << label << " " << loop;
+      long long failed = 0;
+      for (const auto& f : rows) failed += f[column(std::string(loop) + "_status")] != "ok" || f[column(std::string(loop) + "_converged")] != "1";
+      EXPECT_EQ(g["simulated_runs"].as<long long>(), 2) << label << " " << loop;
+      EXPECT_EQ(g["not_converged"].as<long long>(), failed) << label << " " << loop;
+      total += g["not_converged"].as<long long>();
+      if (std::string(loop) == "deg3") {
+        const double a = std::strtod(rows[0][column("deg3_penalty_roll_pct")].c_str(), nullptr);
+        const double b = std::strtod(rows[1][column("deg3_penalty_roll_pct")].c_str(), nullptr);
+        EXPECT_DOUBLE_EQ(g["penalty_vs_reference"]["roll_pct"]["median"].as<double>(), 0.5 * (a + b)) << label;
+        EXPECT_EQ(g["penalty_vs_reference"]["against"].as<std::string>(), "full");
+      }
+    }
+    EXPECT_EQ(total, summary["loops"][loop]["not_converged"].as<long long>()) << loop;
+  }
 }
 
 }  // namespace
