@@ -5,16 +5,24 @@
 //   BM_Field/<n>         magsim SphericalHarmonicField::FieldEcef, one point per call
 //   BM_GeographicLib/<n> GeographicLib::SphericalHarmonic (SCHMIDT) value + gradient, B = −a ∇(sum)
 //   BM_FieldBatch/<n>    magsim FieldEcefBatch over all 1024 points per call; time is per point
+//   BM_FieldGeodeticNed/<n>  the work of the Python module's magsim.field on 10⁶ points, per point:
+//                        FieldAtPoints (geodetic → ECEF, the batch, R_NE) over 10⁶ random geodetic
+//                        points of one decimal year, written in nT into a new (10⁶, 3) buffer. It is the
+//                        like-for-like comparator of python/bench/bench_python.py; its points follow
+//                        that script's distribution (latitude, longitude, altitude uniform), not the
+//                        1024 ECEF points above. The input checks and the Python layer are not in it.
 // Ratios are computed by scripts/bench_table.py from the medians of repeated runs.
 #include <benchmark/benchmark.h>
 
 #include <GeographicLib/SphericalHarmonic.hpp>
+#include <memory>
 #include <random>
 #include <vector>
 
 #include "core/constants.hpp"
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/model_catalog.hpp"
+#include "fieldmodels/point_fields.hpp"
 
 namespace {
 
@@ -98,6 +106,44 @@ void BM_FieldBatch(benchmark::State& state) {
                                                                                  benchmark::Counter::kInvert);
 }
 
+// magsim.field's default point count in python/bench/bench_python.py.
+constexpr std::size_t kGeodeticPoints = 1'000'000;
+
+void BM_FieldGeodeticNed(benchmark::State& state) {
+  const int degree = static_cast<int>(state.range(0));
+  magsim::GeomagneticField field(magsim::LoadModel("IGRF14"), magsim::FieldKind::kDegree, degree);
+  std::mt19937 rng(20261221);
+  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0), alt(300.0, 1000.0);
+  std::vector<double> lat_deg(kGeodeticPoints), lon_deg(kGeodeticPoints), alt_km(kGeodeticPoints);
+  for (std::size_t i = 0; i < kGeodeticPoints; ++i) {
+    lat_deg[i] = lat(rng);
+    lon_deg[i] = lon(rng);
+    alt_km[i] = alt(rng);
+  }
+  const double year = 2026.0;  // one decimal year for all points: a zero-stride column, as NumPy broadcasts it
+  const auto column = [](const std::vector<double>& v) {
+    return magsim::StridedDoubles{reinterpret_cast<const char*>(v.data()), sizeof(double)};
+  };
+  const magsim::FieldPoints points{magsim::PointCoordinates::kGeodetic, kGeodeticPoints,
+                                   {reinterpret_cast<const char*>(&year), 0}, column(lat_deg), column(lon_deg),
+                                   column(alt_km)};
+  for (auto _ : state) {
+    // A new, untouched output per call, as magsim.field returns a new array.
+    std::unique_ptr<double[]> ned_nT(new double[3 * kGeodeticPoints]);
+    magsim::FieldAtPoints(field, points, [&](const magsim::PointFieldBlock& block) {
+      for (std::size_t k = 0; k < block.B_N_T.size(); ++k) {
+        const Eigen::Vector3d B_N_nT = block.B_N_T[k] * magsim::kNanoteslaPerTesla;
+        for (int j = 0; j < 3; ++j) ned_nT[3 * (block.first + k) + j] = B_N_nT[j];
+      }
+    });
+    benchmark::DoNotOptimize(ned_nT.get());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kGeodeticPoints));
+  state.counters["per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * kGeodeticPoints,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void Degrees(benchmark::internal::Benchmark* b) {
   for (int n : {1, 2, 3, 4, 6, 8, 10, 12, 13}) b->Arg(n);
 }
@@ -105,5 +151,6 @@ void Degrees(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Field)->Apply(Degrees);
 BENCHMARK(BM_GeographicLib)->Apply(Degrees);
 BENCHMARK(BM_FieldBatch)->Apply(Degrees);
+BENCHMARK(BM_FieldGeodeticNed)->Arg(13)->Unit(benchmark::kMillisecond);
 
 }  // namespace
