@@ -131,10 +131,10 @@ void BM_FieldGeodeticNed(benchmark::State& state) {
     // A new, untouched output per call, as magsim.field returns a new array.
     std::unique_ptr<double[]> ned_nT(new double[3 * kGeodeticPoints]);
     magsim::FieldAtPoints(field, points, [&](const magsim::PointFieldBlock& block) {
-      for (std::size_t k = 0; k < block.B_N_T.size(); ++k) {
-        const Eigen::Vector3d B_N_nT = block.B_N_T[k] * magsim::kNanoteslaPerTesla;
-        for (int j = 0; j < 3; ++j) ned_nT[3 * (block.first + k) + j] = B_N_nT[j];
-      }
+      // As python/src/field_binding.cpp copies a block out: 3·n consecutive doubles, scaled to nT.
+      const double* B_N_T = block.B_N_T.data()->data();
+      double* out = ned_nT.get() + 3 * block.first;
+      for (std::size_t j = 0; j < 3 * block.B_N_T.size(); ++j) out[j] = B_N_T[j] * magsim::kNanoteslaPerTesla;
     });
     benchmark::DoNotOptimize(ned_nT.get());
     benchmark::ClobberMemory();

@@ -77,6 +77,44 @@ Eigen::Matrix3d R_NE(SinCos latitude, SinCos longitude) {
   return R;
 }
 
+// The block versions call the one-point functions of this file, which the compiler inlines: one
+// formula, and loops without calls that it can vectorise (only IEEE-exact operations: +, ×, ÷, √).
+void GeodeticToEcef(std::size_t count, const LatLonSinCos& a, const double* height_m, double* x_m, double* y_m,
+                    double* z_m) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d r = GeodeticToEcef(SinCos{a.sin_lat[i], a.cos_lat[i]}, SinCos{a.sin_lon[i], a.cos_lon[i]}, height_m[i]);
+    x_m[i] = r.x();
+    y_m[i] = r.y();
+    z_m[i] = r.z();
+  }
+}
+
+void GeocentricToEcef(std::size_t count, const LatLonSinCos& a, const double* radius_m, double* x_m, double* y_m,
+                      double* z_m) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d r = GeocentricToEcef(SinCos{a.sin_lat[i], a.cos_lat[i]}, SinCos{a.sin_lon[i], a.cos_lon[i]}, radius_m[i]);
+    x_m[i] = r.x();
+    y_m[i] = r.y();
+    z_m[i] = r.z();
+  }
+}
+
+// R_NE(…) · B_E written out so that the loop vectorises across points (the per-point Eigen product
+// builds a matrix and vectorises within one row pair only). The operations and their order are those
+// of the fixed-size product: rows 0 and 1 summed left to right, row 2 as c0 + (c1 + c2), including
+// the east row's 0·B_z (it decides the sign of a zero). frames_test compares the two bit for bit.
+void NedFromEcef(std::size_t count, const LatLonSinCos& a, const double* B_x, const double* B_y, const double* B_z,
+                 Eigen::Vector3d* B_N) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const double sl = a.sin_lat[i], cl = a.cos_lat[i], so = a.sin_lon[i], co = a.cos_lon[i];
+    const double x = B_x[i], y = B_y[i], z = B_z[i];
+    const double north = ((-sl * co) * x + (-sl * so) * y) + cl * z;
+    const double east = (-so * x + co * y) + 0.0 * z;
+    const double down = (-cl * co) * x + ((-cl * so) * y + (-sl) * z);
+    B_N[i] = Eigen::Vector3d(north, east, down);
+  }
+}
+
 Eigen::Matrix3d R_IE(double gmst_rad) {
   const double c = std::cos(gmst_rad), s = std::sin(gmst_rad);
   Eigen::Matrix3d R;

@@ -4,6 +4,7 @@
 /// polar motion are neglected, as the papers do).
 /// Rotation notation: R_AB maps B-coordinates to A-coordinates (v_A = R_AB · v_B).
 #include <cmath>
+#include <cstddef>
 
 #include <Eigen/Core>
 
@@ -44,6 +45,26 @@ GeocentricPosition EcefToGeocentric(const Eigen::Vector3d& r_E_m);
 /// With the geocentric latitude it gives the geocentric NED frame (down = −r̂).
 Eigen::Matrix3d R_NE(double latitude_rad, double longitude_rad);
 Eigen::Matrix3d R_NE(SinCos latitude, SinCos longitude);
+
+/// The latitudes and longitudes of a block of points as sines and cosines, one array each (structure of
+/// arrays, so that the conversions below run as loops over the points that the compiler vectorises).
+struct LatLonSinCos {
+  const double* sin_lat;  ///< [-]
+  const double* cos_lat;  ///< [-]
+  const double* sin_lon;  ///< [-]
+  const double* cos_lon;  ///< [-]
+};
+
+/// GeodeticToEcef / GeocentricToEcef(SinCos, SinCos, …) of `count` points at once: height above the
+/// ellipsoid or radius [m] in, x, y, z [m] out. The same operations per point, so the same bits.
+void GeodeticToEcef(std::size_t count, const LatLonSinCos& angles, const double* height_m, double* x_m, double* y_m,
+                    double* z_m);
+void GeocentricToEcef(std::size_t count, const LatLonSinCos& angles, const double* radius_m, double* x_m, double* y_m,
+                      double* z_m);
+/// B_N = R_NE(latitude, longitude) · B_E for `count` points (B_E given by components); the same bits
+/// as R_NE(SinCos, SinCos) · B_E as Eigen evaluates it in the default build (frames_test checks it).
+void NedFromEcef(std::size_t count, const LatLonSinCos& angles, const double* B_x, const double* B_y, const double* B_z,
+                 Eigen::Vector3d* B_N);
 
 /// R_IE: ECEF → inertial for Greenwich sidereal angle `gmst_rad` (v_I = R_IE · v_E).
 Eigen::Matrix3d R_IE(double gmst_rad);

@@ -1,7 +1,7 @@
 #include "point_fields.hpp"
 
-#include <utility>
-#include <vector>
+#include <cmath>
+#include <memory>
 
 #include "core/constants.hpp"
 #include "fieldmodels/frames.hpp"
@@ -22,26 +22,51 @@ const char* HeightColumnName(PointCoordinates coords) {
   return coords == PointCoordinates::kGeodetic ? "altitude_km" : "radius_km";
 }
 
+namespace {
+
+// One block's workspace, structure of arrays: each stage below is one loop over the block's points.
+struct BlockWorkspace {
+  std::array<double, kPointFieldBlock> sin_lat, cos_lat, sin_lon, cos_lon;  // [-]
+  std::array<double, kPointFieldBlock> height_m;                            // height or radius [m]
+  std::array<double, kPointFieldBlock> x_m, y_m, z_m;                       // r_E [m]
+  std::array<double, kPointFieldBlock> B_x_T, B_y_T, B_z_T;                 // B_E [T]
+  std::array<Eigen::Vector3d, kPointFieldBlock> B_E_T, B_N_T;               // [T]
+};
+
+}  // namespace
+
 void FieldAtPoints(GeomagneticField& field, const FieldPoints& p, const std::function<void(const PointFieldBlock&)>& sink) {
   const bool geodetic = p.coords == PointCoordinates::kGeodetic;
-  std::vector<std::pair<SinCos, SinCos>> angles(kPointFieldBlock);  // latitude, longitude
-  std::vector<Eigen::Vector3d> r_E(kPointFieldBlock), B_E(kPointFieldBlock), B_N(kPointFieldBlock);
+  const auto w = std::make_unique<BlockWorkspace>();  // ~130 kB, allocated once per call
+  const LatLonSinCos angles{w->sin_lat.data(), w->cos_lat.data(), w->sin_lon.data(), w->cos_lon.data()};
   std::size_t first = 0;
   while (first < p.count) {
     // One block: consecutive points of one decimal year (the batch evaluates one set of coefficients).
     const double year = p.decimal_year[first];
     field.SetDecimalYear(year);
-    std::size_t n = 0;
-    for (; n < kPointFieldBlock && first + n < p.count && p.decimal_year[first + n] == year; ++n) {
-      const std::size_t i = first + n;
-      const SinCos lat = SinCos::Of(p.latitude_deg[i] * kDegToRad), lon = SinCos::Of(p.longitude_deg[i] * kDegToRad);
-      const double h_m = p.altitude_or_radius_km[i] * 1000.0;
-      angles[n] = {lat, lon};
-      r_E[n] = geodetic ? GeodeticToEcef(lat, lon, h_m) : GeocentricToEcef(lat, lon, h_m);
+    std::size_t n = 1;
+    while (n < kPointFieldBlock && first + n < p.count && p.decimal_year[first + n] == year) ++n;
+    // The sine and cosine of each angle once, for the position and for the rotation to NED. The
+    // library calls stay scalar (a vector sine would not give the same bits); the stages around them
+    // are loops the compiler vectorises.
+    for (std::size_t k = 0; k < n; ++k) {
+      const double lat = p.latitude_deg[first + k] * kDegToRad, lon = p.longitude_deg[first + k] * kDegToRad;
+      w->sin_lat[k] = std::sin(lat);
+      w->cos_lat[k] = std::cos(lat);
+      w->sin_lon[k] = std::sin(lon);
+      w->cos_lon[k] = std::cos(lon);
+      w->height_m[k] = p.altitude_or_radius_km[first + k] * 1000.0;
     }
-    field.FieldEcefBatch(std::span<const Eigen::Vector3d>(r_E.data(), n), std::span<Eigen::Vector3d>(B_E.data(), n));
-    for (std::size_t k = 0; k < n; ++k) B_N[k] = R_NE(angles[k].first, angles[k].second) * B_E[k];
-    sink({first, std::span<const Eigen::Vector3d>(B_E.data(), n), std::span<const Eigen::Vector3d>(B_N.data(), n)});
+    if (geodetic) {
+      GeodeticToEcef(n, angles, w->height_m.data(), w->x_m.data(), w->y_m.data(), w->z_m.data());
+    } else {
+      GeocentricToEcef(n, angles, w->height_m.data(), w->x_m.data(), w->y_m.data(), w->z_m.data());
+    }
+    field.evaluator().FieldEcefBatch(n, w->x_m.data(), w->y_m.data(), w->z_m.data(), w->B_x_T.data(), w->B_y_T.data(),
+                                     w->B_z_T.data());
+    NedFromEcef(n, angles, w->B_x_T.data(), w->B_y_T.data(), w->B_z_T.data(), w->B_N_T.data());
+    for (std::size_t k = 0; k < n; ++k) w->B_E_T[k] = Eigen::Vector3d(w->B_x_T[k], w->B_y_T[k], w->B_z_T[k]);
+    sink({first, std::span<const Eigen::Vector3d>(w->B_E_T.data(), n), std::span<const Eigen::Vector3d>(w->B_N_T.data(), n)});
     first += n;
   }
 }

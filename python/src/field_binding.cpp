@@ -33,9 +33,10 @@ StridedDoubles StridedColumn(const Column& a, const char* name) {
   return {reinterpret_cast<const char*>(a.data()), a.strides(0)};
 }
 
-// The CLI's per-row checks (field_command.cpp ReadRows), per point: finite numbers, the ranges of
-// PointColumnRules, and the model's validity window unless extrapolation was asked for.
-void CheckPoints(const FieldPoints& p, GeomagneticField& field, bool allow_outside_validity) {
+// The CLI's per-row checks (field_command.cpp ReadRows), per point in order: finite numbers, the
+// ranges of PointColumnRules, and the model's validity window unless extrapolation was asked for.
+// Throws for the first point that fails, naming its argument and index.
+void ThrowForFirstBadPoint(const FieldPoints& p, GeomagneticField& field, bool allow_outside_validity) {
   const auto rules = PointColumnRules(p.coords);
   const StridedDoubles* columns[4] = {&p.decimal_year, &p.latitude_deg, &p.longitude_deg, &p.altitude_or_radius_km};
   const auto argument = [](int column, std::size_t i, double v) {
@@ -58,6 +59,27 @@ void CheckPoints(const FieldPoints& p, GeomagneticField& field, bool allow_outsi
       throw InputError(argument(0, i, year) + ": " + OutsideValidityRule(e.what(), kPythonArguments));
     }
   }
+}
+
+// Every point in one pass without a branch per point (the checks are combined with &, a NaN fails
+// every range and x − x is 0 only for a finite x), the validity window looked at only where the year
+// changes. Only when a point fails does ThrowForFirstBadPoint go over the points again to name it.
+void CheckPoints(const FieldPoints& p, GeomagneticField& field, bool allow_outside_validity) {
+  const auto [year_rule, latitude_rule, height_rule] = PointColumnRules(p.coords);
+  bool all_pass = true;
+  bool window_checked = false;
+  double window_year = 0.0;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const double year = p.decimal_year[i], lat = p.latitude_deg[i], lon = p.longitude_deg[i],
+                 height = p.altitude_or_radius_km[i];
+    all_pass &= (year >= year_rule.min) & (year <= year_rule.max) & (lat >= latitude_rule.min) &
+                (lat <= latitude_rule.max) & (lon - lon == 0.0) & (height >= height_rule.min) & (height <= height_rule.max);
+    if (allow_outside_validity || (window_checked && year == window_year)) continue;
+    all_pass &= field.model().IsValidAt(year);
+    window_checked = true;
+    window_year = year;
+  }
+  if (!all_pass) ThrowForFirstBadPoint(p, field, allow_outside_validity);
 }
 
 struct FieldArguments {
@@ -93,11 +115,13 @@ py::tuple EvaluateField(const FieldArguments& a, const Column& year, const Colum
     CheckPoints(points, field, a.allow_outside_validity);
     std::size_t blocks = 0;
     FieldAtPoints(field, points, [&](const PointFieldBlock& block) {
-      for (std::size_t k = 0; k < block.B_N_T.size(); ++k) {
+      // A Vector3d is three doubles, so a block's fields are 3·n consecutive doubles: one flat loop
+      // the compiler vectorises (each component scaled alone, as the CLI scales them).
+      const double* B_N_T = block.B_N_T.data()->data();
+      double* ned_nT = out_ned + 3 * block.first;
+      for (std::size_t j = 0; j < 3 * block.B_N_T.size(); ++j) ned_nT[j] = B_N_T[j] * kNanoteslaPerTesla;
+      for (std::size_t k = 0; frames && k < block.B_N_T.size(); ++k) {
         const std::size_t i = block.first + k;
-        const Eigen::Vector3d B_N_nT = block.B_N_T[k] * kNanoteslaPerTesla;
-        for (int j = 0; j < 3; ++j) out_ned[3 * i + j] = B_N_nT[j];
-        if (!frames) continue;
         const Eigen::Vector3d B_E_nT = block.B_E_T[k] * kNanoteslaPerTesla;
         const Eigen::Vector3d B_I_nT = R_IE(GreenwichMeanSiderealAngle(UtcFromDecimalYear(points.decimal_year[i]))) * B_E_nT;
         for (int j = 0; j < 3; ++j) {

@@ -123,6 +123,30 @@ def test_out_of_range_points_give_the_cli_rule(cli, column, value):
     assert _tail(str(e.value)) == _tail(_tail(expected))
 
 
+def test_the_first_bad_point_is_named(cli):
+    # Truth: the CLI's message for the same rows, which checks row by row and stops at the first bad
+    # one: here an infinite longitude at index 1500 before a latitude out of range at 1700, and in the
+    # second case a year outside WMM2025's window where the year changes at index 1000 (the module
+    # checks all points in one pass first and names the point only when one fails).
+    n = 2000
+    lat, lon = np.linspace(-80.0, 80.0, n), np.linspace(-170.0, 170.0, n)
+    alt, year = np.full(n, 500.0), np.full(n, 2026.0)
+    lon[1500], lat[1700] = np.inf, 95.0
+    for model, years in [("IGRF14", year), ("WMM2025", np.where(np.arange(n) < 1000, 2026.0, 2031.0))]:
+        bad_lat = lat if model == "IGRF14" else np.linspace(-80.0, 80.0, n)
+        bad_lon = lon if model == "IGRF14" else np.linspace(-170.0, 170.0, n)
+        rows = "".join(f"{y!r},{a!r},{o!r},{h!r}\n" for y, a, o, h in zip(years, bad_lat, bad_lon, alt))
+        expected = cli_error(cli, "field", "--model", model, stdin=HEADER + "\n" + rows)
+        with pytest.raises(magsim.InputError) as e:
+            magsim.field(model, years, bad_lat, bad_lon, alt)
+        index = 1500 if model == "IGRF14" else 1000
+        assert expected.startswith(f"<stdin>:{index + 2}: "), expected  # the header is line 1
+        name = "lon_deg" if model == "IGRF14" else "decimal_year"
+        assert str(e.value).startswith(f"{name}[{index}] = "), str(e.value)
+        rule = _tail(_tail(expected)).replace("--allow-outside-validity", "allow_outside_validity=True")
+        assert _tail(str(e.value)) == rule
+
+
 def test_outside_validity_and_model_errors(cli):
     expected = cli_error(cli, "field", "--model", "WMM2025", stdin=HEADER + "\n2035.5,0,0,0\n")
     with pytest.raises(magsim.InputError) as e:

@@ -2,7 +2,9 @@
 // (NED), R_IE (ECEF → inertial by GMST), paper Eq. 18 (spherical → geodetic NED) and the magnetic
 // elements. Independent method: GeographicLib::Geocentric (C. Karney), exact to a few nm.
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <GeographicLib/Geocentric.hpp>
@@ -172,6 +174,51 @@ TEST(FieldFrames, RneIsARotationAndPointsNorthEastDown) {
                                GeodeticToEcef(p);
     EXPECT_LE((R * up - Eigen::Vector3d(0, 0, -1)).norm(), 1e-8);  // 1 m difference of ~7e6 m numbers
   }
+}
+
+// Bit-for-bit equality of doubles (EXPECT_EQ would let +0 and −0 pass).
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(FieldFrames, BlockConversionsGiveTheOnePointBits) {
+  // Truth: the one-point functions (GeodeticToEcef, GeocentricToEcef, R_NE(…) · B_E), which `magsim
+  // field` used per point before the block versions existed: the block versions must give the same
+  // bits, including the sign of zero, for angles at the poles, the equator and the antimeridian,
+  // zero field components and random points.
+  std::mt19937 rng(21u);
+  std::uniform_real_distribution<double> lat(-kPi / 2, kPi / 2), lon(-4 * kPi, 4 * kPi), h(-1e6, 4e7), b(-6e-5, 6e-5);
+  std::vector<double> lat_rad{kPi / 2, -kPi / 2, 0.0, -0.0, kPi / 4}, lon_rad{0.0, -0.0, kPi, -kPi, 2 * kPi};
+  std::vector<double> height{0.0, -0.0, 1e3, -1e3, 4e7}, Bx{0.0, -0.0, 0.0, 1e-5, -0.0}, By{0.0, 0.0, -0.0, 0.0, -0.0},
+      Bz{0.0, -0.0, 1e-5, -0.0, -1e-5};
+  while (lat_rad.size() < 20000) {
+    lat_rad.push_back(lat(rng));
+    lon_rad.push_back(lon(rng));
+    height.push_back(h(rng));
+    Bx.push_back(b(rng));
+    By.push_back(b(rng));
+    Bz.push_back(b(rng));
+  }
+  const std::size_t n = lat_rad.size();
+  std::vector<double> sl(n), cl(n), so(n), co(n), x(n), y(n), z(n), xc(n), yc(n), zc(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const SinCos a = SinCos::Of(lat_rad[i]), o = SinCos::Of(lon_rad[i]);
+    sl[i] = a.sin, cl[i] = a.cos, so[i] = o.sin, co[i] = o.cos;
+  }
+  const LatLonSinCos angles{sl.data(), cl.data(), so.data(), co.data()};
+  GeodeticToEcef(n, angles, height.data(), x.data(), y.data(), z.data());
+  GeocentricToEcef(n, angles, height.data(), xc.data(), yc.data(), zc.data());
+  std::vector<Eigen::Vector3d> B_N(n);
+  NedFromEcef(n, angles, Bx.data(), By.data(), Bz.data(), B_N.data());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const SinCos a{sl[i], cl[i]}, o{so[i], co[i]};
+    const Eigen::Vector3d r = GeodeticToEcef(a, o, height[i]), rc = GeocentricToEcef(a, o, height[i]);
+    const Eigen::Vector3d B = R_NE(a, o) * Eigen::Vector3d(Bx[i], By[i], Bz[i]);
+    for (int j = 0; j < 3; ++j) {
+      const double block[] = {x[i], y[i], z[i]}, block_c[] = {xc[i], yc[i], zc[i]};
+      differing += !SameBits(block[j], r[j]) + !SameBits(block_c[j], rc[j]) + !SameBits(B_N[i][j], B[j]);
+    }
+  }
+  EXPECT_EQ(differing, 0u);
 }
 
 TEST(FieldFrames, GeodeticNedFromSphericalIsRneOfEcefField) {
