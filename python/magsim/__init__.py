@@ -120,13 +120,13 @@ def field_frames(model, decimal_year, lat_deg, lon_deg, alt_km, *, degree=None, 
     return {"ned": ned, "ecef": ecef, "inertial": inertial}
 
 
-def _config(config):
+def _config(config, name="config"):
     if isinstance(config, dict):
         return config
     try:
         return os.fspath(config)
     except TypeError:
-        raise InputError(f"config: a path or a dict, not {type(config).__name__}") from None
+        raise InputError(f"{name}: a path or a dict, not {type(config).__name__}") from None
 
 
 def _sets(set):  # noqa: A002 (the keyword mirrors the CLI's --set)
@@ -247,7 +247,9 @@ class CampaignResult:
 def mc(spec, *, runs=None, threads=None, set=(), output=None):  # noqa: A002
     """Runs a Monte Carlo campaign, as `magsim mc SPEC [--runs N] [--threads T] [--set …] --output DIR`.
 
-    spec:     the path of a campaign YAML file (configs/mc_*.yaml; docs/montecarlo.md).
+    spec:     the path of a campaign YAML file (configs/mc_*.yaml; docs/montecarlo.md), or a dict
+              with that file's content (the same keys; `base` and tle_catalog files relative to
+              the working directory; messages name it "<dict>" and the dotted key).
     runs:     the number of runs, 1 to 10⁷ (replaces the file's `runs`); None: the file's.
     threads:  worker threads, 0 to 1024; None or 0: all cores. Results do not depend on it.
     set:      overrides applied to every run's scenario, as run()'s.
@@ -257,9 +259,7 @@ def mc(spec, *, runs=None, threads=None, set=(), output=None):  # noqa: A002
     runs under way finish (and are journalled in `output`, which --resume continues) and
     KeyboardInterrupt is raised.
     """
-    path = _config(spec)
-    if isinstance(path, dict):
-        raise InputError("spec: the path of a campaign file (a dict is not supported here)")
+    path = _config(spec, "spec")
     count = None if runs is None else _integer("runs", runs)
     workers = 0 if threads is None else _integer("threads", threads)
     if not 0 <= workers <= 1024:

@@ -64,7 +64,7 @@ class CampaignResult:
     files: list[str]
 
 def mc(
-    spec: str | PathLike[str],                       # campaign YAML (configs/mc_*.yaml)
+    spec: _Config,                                   # campaign YAML (configs/mc_*.yaml) or its content as a dict
     *,
     runs: int | None = ...,                          # 1 … 10⁷
     threads: int | None = ...,                       # 0 … 1024; 0/None: all cores

@@ -315,6 +315,14 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   const std::string file = ClipForMessage(path);  // messages quote at most 80 bytes of the path
   const YAML::Node root = ParseYamlDocument(text, file);
   RejectDuplicateKeys(root, file);
+  return LoadCampaignSpecFromNode(root, {path, fs::path(path).parent_path().string(), text}, cli_overrides, runs);
+}
+
+CampaignSpec LoadCampaignSpecFromNode(const YAML::Node& root, const CampaignSource& source,
+                                      const std::vector<std::string>& cli_overrides, std::optional<long long> runs) {
+  const std::string& path = source.file;
+  const std::string& text = source.text;
+  const std::string file = ClipForMessage(path);
   const Where top{path, "", root, root.Mark()};
   top.RequireMap({"base", "runs", "seed", "set", "dispersions"});
   CampaignSpec spec;
@@ -322,7 +330,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
 
   if (!top.Has("base")) top.Child("base").Fail("is required (the `magsim run` scenario the campaign disperses)");
   const fs::path base = top.Child("base").Text();
-  spec.base_path = base.is_absolute() ? base.string() : (fs::path(path).parent_path() / base).lexically_normal().string();
+  spec.base_path = base.is_absolute() ? base.string() : (fs::path(source.base_dir) / base).lexically_normal().string();
 
   const std::string runs_range = "[1, " + std::to_string(kMaxCampaignRuns) + "]";
   if (runs) {

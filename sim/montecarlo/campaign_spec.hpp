@@ -11,6 +11,10 @@
 
 #include "core/time.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace magsim::mc {
 
 /// Most runs a campaign may have (`runs`, `--runs`, the grid's cell count, `--shard` N). The journal
@@ -71,6 +75,19 @@ struct CampaignSpec {
 /// Throws InputError.
 CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::string>& cli_overrides = {},
                               std::optional<long long> runs = std::nullopt);
+
+/// Where a campaign document came from, for messages, paths and the fingerprint.
+struct CampaignSource {
+  std::string file;      ///< names the document in messages and summary.json's `config` (the path, or "<dict>")
+  std::string base_dir;  ///< `base` is taken relative to this directory ("": the working directory)
+  std::string text;      ///< the document as text: part of the fingerprint
+};
+/// LoadCampaignSpec's path for a document already in memory (the Python module builds it from a
+/// dict): `root` is the campaign's map. Nodes without a position (not parsed from text) are named by
+/// `source.file` and their dotted key only.
+CampaignSpec LoadCampaignSpecFromNode(const YAML::Node& root, const CampaignSource& source,
+                                      const std::vector<std::string>& cli_overrides = {},
+                                      std::optional<long long> runs = std::nullopt);
 
 /// Cap of a journal or a runs.csv [bytes]: 16 GiB, about 1.7 kB for each of kMaxCampaignRuns rows
 /// (a row is about 0.5 kB). Read with ReadInputFile (core/input_file.hpp): regular files only.
