@@ -15,9 +15,15 @@
 #include <benchmark/benchmark.h>
 
 #include <GeographicLib/SphericalHarmonic.hpp>
+#include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <random>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "core/constants.hpp"
 #include "fieldmodels/field_model.hpp"
@@ -106,6 +112,19 @@ void BM_FieldBatch(benchmark::State& state) {
                                                                                  benchmark::Counter::kInvert);
 }
 
+// NumPy's advice for a large array's data (numpy/core/src/multiarray/alloc.c does the same): the
+// whole 4 kB pages inside [p, p + bytes) may be backed by huge pages.
+void AdviseHugePages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes < (std::size_t{4} << 20)) return;
+  const std::uintptr_t page = 4096, begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(p) + bytes;
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p, (void)bytes;
+#endif
+}
+
 // magsim.field's default point count in python/bench/bench_python.py.
 constexpr std::size_t kGeodeticPoints = 1'000'000;
 
@@ -128,8 +147,12 @@ void BM_FieldGeodeticNed(benchmark::State& state) {
                                    {reinterpret_cast<const char*>(&year), 0}, column(lat_deg), column(lon_deg),
                                    column(alt_km)};
   for (auto _ : state) {
-    // A new, untouched output per call, as magsim.field returns a new array.
-    std::unique_ptr<double[]> ned_nT(new double[3 * kGeodeticPoints]);
+    // A new, untouched output per call, as magsim.field returns a new array, allocated as NumPy
+    // allocates it: malloc, then (for 4 MiB or more) transparent huge pages asked for with madvise,
+    // which spares most page faults where the kernel's THP mode is "madvise".
+    const std::size_t bytes = 3 * kGeodeticPoints * sizeof(double);
+    const std::unique_ptr<double, decltype(&std::free)> ned_nT(static_cast<double*>(std::malloc(bytes)), &std::free);
+    AdviseHugePages(ned_nT.get(), bytes);
     magsim::FieldAtPoints(field, points, [&](const magsim::PointFieldBlock& block) {
       // As python/src/field_binding.cpp copies a block out: 3·n consecutive doubles, scaled to nT.
       const double* B_N_T = block.B_N_T.data()->data();

@@ -8,6 +8,11 @@
 /// B_N = R_NE · B_E in the NED frame of the input coordinates. The sine and cosine of the latitude
 /// and longitude are computed once for the position and the rotation. The coefficients are
 /// interpolated anew only where the decimal year changes from one point to the next.
+///
+/// A block of points goes through stages, each one loop over the block in structure-of-arrays form:
+/// the sines and cosines (scalar library calls), the conversion to ECEF, the batch and the rotation
+/// to NED (loops of +, ×, ÷ and √ that the compiler vectorises and that give the one-point functions'
+/// bits). No allocation per point or per block.
 #include <array>
 #include <cstddef>
 #include <cstring>
