@@ -79,24 +79,31 @@ Eigen::Matrix3d R_NE(SinCos latitude, SinCos longitude) {
 
 // The block versions call the one-point functions of this file, which the compiler inlines: one
 // formula, and loops without calls that it can vectorise (only IEEE-exact operations: +, ×, ÷, √).
-void GeodeticToEcef(std::size_t count, const LatLonSinCos& a, const double* height_m, double* x_m, double* y_m,
-                    double* z_m) {
+namespace {
+
+template <class OnePoint>
+void ToEcefBlock(std::size_t count, const LatLonSinCos& a, const double* distance_m, double* x_m, double* y_m,
+                 double* z_m, OnePoint one_point) {
   for (std::size_t i = 0; i < count; ++i) {
-    const Eigen::Vector3d r = GeodeticToEcef(SinCos{a.sin_lat[i], a.cos_lat[i]}, SinCos{a.sin_lon[i], a.cos_lon[i]}, height_m[i]);
+    const Eigen::Vector3d r = one_point(SinCos{a.sin_lat[i], a.cos_lat[i]}, SinCos{a.sin_lon[i], a.cos_lon[i]}, distance_m[i]);
     x_m[i] = r.x();
     y_m[i] = r.y();
     z_m[i] = r.z();
   }
 }
 
+}  // namespace
+
+void GeodeticToEcef(std::size_t count, const LatLonSinCos& a, const double* height_m, double* x_m, double* y_m,
+                    double* z_m) {
+  ToEcefBlock(count, a, height_m, x_m, y_m, z_m,
+              [](SinCos lat, SinCos lon, double h_m) { return GeodeticToEcef(lat, lon, h_m); });
+}
+
 void GeocentricToEcef(std::size_t count, const LatLonSinCos& a, const double* radius_m, double* x_m, double* y_m,
                       double* z_m) {
-  for (std::size_t i = 0; i < count; ++i) {
-    const Eigen::Vector3d r = GeocentricToEcef(SinCos{a.sin_lat[i], a.cos_lat[i]}, SinCos{a.sin_lon[i], a.cos_lon[i]}, radius_m[i]);
-    x_m[i] = r.x();
-    y_m[i] = r.y();
-    z_m[i] = r.z();
-  }
+  ToEcefBlock(count, a, radius_m, x_m, y_m, z_m,
+              [](SinCos lat, SinCos lon, double r_m) { return GeocentricToEcef(lat, lon, r_m); });
 }
 
 // R_NE(…) · B_E written out so that the loop vectorises across points (the per-point Eigen product
