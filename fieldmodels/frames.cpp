@@ -81,11 +81,14 @@ Eigen::Matrix3d R_NE(SinCos latitude, SinCos longitude) {
 // formula, and loops without calls that it can vectorise (only IEEE-exact operations: +, ×, ÷, √).
 namespace {
 
+// The outputs are declared not to alias the inputs (the callers' arrays are distinct), without which
+// GCC does not vectorise a loop with this many arrays.
 template <class OnePoint>
-void ToEcefBlock(std::size_t count, const LatLonSinCos& a, const double* distance_m, double* x_m, double* y_m,
-                 double* z_m, OnePoint one_point) {
+void ToEcefBlock(std::size_t count, const LatLonSinCos& a, const double* __restrict distance_m, double* __restrict x_m,
+                 double* __restrict y_m, double* __restrict z_m, OnePoint one_point) {
+  const double *sin_lat = a.sin_lat, *cos_lat = a.cos_lat, *sin_lon = a.sin_lon, *cos_lon = a.cos_lon;
   for (std::size_t i = 0; i < count; ++i) {
-    const Eigen::Vector3d r = one_point(SinCos{a.sin_lat[i], a.cos_lat[i]}, SinCos{a.sin_lon[i], a.cos_lon[i]}, distance_m[i]);
+    const Eigen::Vector3d r = one_point(SinCos{sin_lat[i], cos_lat[i]}, SinCos{sin_lon[i], cos_lon[i]}, distance_m[i]);
     x_m[i] = r.x();
     y_m[i] = r.y();
     z_m[i] = r.z();
