@@ -5,16 +5,30 @@
 //   BM_Field/<n>         magsim SphericalHarmonicField::FieldEcef, one point per call
 //   BM_GeographicLib/<n> GeographicLib::SphericalHarmonic (SCHMIDT) value + gradient, B = −a ∇(sum)
 //   BM_FieldBatch/<n>    magsim FieldEcefBatch over all 1024 points per call; time is per point
+//   BM_FieldGeodeticNed/<n>  the work of the Python module's magsim.field on 10⁶ points, per point:
+//                        FieldAtPoints (geodetic → ECEF, the batch, R_NE) over 10⁶ random geodetic
+//                        points of one decimal year, written in nT into a new (10⁶, 3) buffer. It is the
+//                        like-for-like comparator of python/bench/bench_python.py; its points follow
+//                        that script's distribution (latitude, longitude, altitude uniform), not the
+//                        1024 ECEF points above. The input checks and the Python layer are not in it.
 // Ratios are computed by scripts/bench_table.py from the medians of repeated runs.
 #include <benchmark/benchmark.h>
 
 #include <GeographicLib/SphericalHarmonic.hpp>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <random>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "core/constants.hpp"
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/model_catalog.hpp"
+#include "fieldmodels/point_fields.hpp"
 
 namespace {
 
@@ -98,6 +112,61 @@ void BM_FieldBatch(benchmark::State& state) {
                                                                                  benchmark::Counter::kInvert);
 }
 
+// NumPy's advice for a large array's data (numpy/core/src/multiarray/alloc.c does the same): the
+// whole 4 kB pages inside [p, p + bytes) may be backed by huge pages.
+void AdviseHugePages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes < (std::size_t{4} << 20)) return;
+  const std::uintptr_t page = 4096, begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(p) + bytes;
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p, (void)bytes;
+#endif
+}
+
+// magsim.field's default point count in python/bench/bench_python.py.
+constexpr std::size_t kGeodeticPoints = 1'000'000;
+
+void BM_FieldGeodeticNed(benchmark::State& state) {
+  const int degree = static_cast<int>(state.range(0));
+  magsim::GeomagneticField field(magsim::LoadModel("IGRF14"), magsim::FieldKind::kDegree, degree);
+  std::mt19937 rng(20261221);
+  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0), alt(300.0, 1000.0);
+  std::vector<double> lat_deg(kGeodeticPoints), lon_deg(kGeodeticPoints), alt_km(kGeodeticPoints);
+  for (std::size_t i = 0; i < kGeodeticPoints; ++i) {
+    lat_deg[i] = lat(rng);
+    lon_deg[i] = lon(rng);
+    alt_km[i] = alt(rng);
+  }
+  const double year = 2026.0;  // one decimal year for all points: a zero-stride column, as NumPy broadcasts it
+  const auto column = [](const std::vector<double>& v) {
+    return magsim::StridedDoubles{reinterpret_cast<const char*>(v.data()), sizeof(double)};
+  };
+  const magsim::FieldPoints points{magsim::PointCoordinates::kGeodetic, kGeodeticPoints,
+                                   {reinterpret_cast<const char*>(&year), 0}, column(lat_deg), column(lon_deg),
+                                   column(alt_km)};
+  for (auto _ : state) {
+    // A new, untouched output per call, as magsim.field returns a new array, allocated as NumPy
+    // allocates it: malloc, then (for 4 MiB or more) transparent huge pages asked for with madvise,
+    // which spares most page faults where the kernel's THP mode is "madvise".
+    const std::size_t bytes = 3 * kGeodeticPoints * sizeof(double);
+    const std::unique_ptr<double, decltype(&std::free)> ned_nT(static_cast<double*>(std::malloc(bytes)), &std::free);
+    AdviseHugePages(ned_nT.get(), bytes);
+    magsim::FieldAtPoints(field, points, [&](const magsim::PointFieldBlock& block) {
+      // As python/src/field_binding.cpp copies a block out: 3·n consecutive doubles, scaled to nT.
+      const double* B_N_T = block.B_N_T.data()->data();
+      double* out = ned_nT.get() + 3 * block.first;
+      for (std::size_t j = 0; j < 3 * block.B_N_T.size(); ++j) out[j] = B_N_T[j] * magsim::kNanoteslaPerTesla;
+    });
+    benchmark::DoNotOptimize(ned_nT.get());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kGeodeticPoints));
+  state.counters["per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * kGeodeticPoints,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void Degrees(benchmark::internal::Benchmark* b) {
   for (int n : {1, 2, 3, 4, 6, 8, 10, 12, 13}) b->Arg(n);
 }
@@ -105,5 +174,6 @@ void Degrees(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Field)->Apply(Degrees);
 BENCHMARK(BM_GeographicLib)->Apply(Degrees);
 BENCHMARK(BM_FieldBatch)->Apply(Degrees);
+BENCHMARK(BM_FieldGeodeticNed)->Arg(13)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -77,6 +77,54 @@ Eigen::Matrix3d R_NE(SinCos latitude, SinCos longitude) {
   return R;
 }
 
+// The block versions call the one-point functions of this file, which the compiler inlines: one
+// formula, and loops without calls that it can vectorise (only IEEE-exact operations: +, ×, ÷, √).
+namespace {
+
+// The outputs are declared not to alias the inputs (the callers' arrays are distinct), without which
+// GCC does not vectorise a loop with this many arrays.
+template <class OnePoint>
+void ToEcefBlock(std::size_t count, const LatLonSinCos& a, const double* __restrict distance_m, double* __restrict x_m,
+                 double* __restrict y_m, double* __restrict z_m, OnePoint one_point) {
+  const double *sin_lat = a.sin_lat, *cos_lat = a.cos_lat, *sin_lon = a.sin_lon, *cos_lon = a.cos_lon;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d r = one_point(SinCos{sin_lat[i], cos_lat[i]}, SinCos{sin_lon[i], cos_lon[i]}, distance_m[i]);
+    x_m[i] = r.x();
+    y_m[i] = r.y();
+    z_m[i] = r.z();
+  }
+}
+
+}  // namespace
+
+void GeodeticToEcef(std::size_t count, const LatLonSinCos& a, const double* height_m, double* x_m, double* y_m,
+                    double* z_m) {
+  ToEcefBlock(count, a, height_m, x_m, y_m, z_m,
+              [](SinCos lat, SinCos lon, double h_m) { return GeodeticToEcef(lat, lon, h_m); });
+}
+
+void GeocentricToEcef(std::size_t count, const LatLonSinCos& a, const double* radius_m, double* x_m, double* y_m,
+                      double* z_m) {
+  ToEcefBlock(count, a, radius_m, x_m, y_m, z_m,
+              [](SinCos lat, SinCos lon, double r_m) { return GeocentricToEcef(lat, lon, r_m); });
+}
+
+// R_NE(…) · B_E written out so that the loop vectorises across points (the per-point Eigen product
+// builds a matrix and vectorises within one row pair only). The operations and their order are those
+// of the fixed-size product: rows 0 and 1 summed left to right, row 2 as c0 + (c1 + c2), including
+// the east row's 0·B_z (it decides the sign of a zero). frames_test compares the two bit for bit.
+void NedFromEcef(std::size_t count, const LatLonSinCos& a, const double* B_x, const double* B_y, const double* B_z,
+                 Eigen::Vector3d* B_N) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const double sl = a.sin_lat[i], cl = a.cos_lat[i], so = a.sin_lon[i], co = a.cos_lon[i];
+    const double x = B_x[i], y = B_y[i], z = B_z[i];
+    const double north = ((-sl * co) * x + (-sl * so) * y) + cl * z;
+    const double east = (-so * x + co * y) + 0.0 * z;
+    const double down = (-cl * co) * x + ((-cl * so) * y + (-sl) * z);
+    B_N[i] = Eigen::Vector3d(north, east, down);
+  }
+}
+
 Eigen::Matrix3d R_IE(double gmst_rad) {
   const double c = std::cos(gmst_rad), s = std::sin(gmst_rad);
   Eigen::Matrix3d R;

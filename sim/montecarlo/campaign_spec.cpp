@@ -98,7 +98,8 @@ double NormalMass(double mean, double sd, double lo, double hi) {
   return cdf(hi) - cdf(lo);
 }
 
-Dispersion ReadDispersion(YamlReader& w, const std::string& spec_path) {
+// `base_dir`: the directory relative file names (a tle_catalog's file) are taken from.
+Dispersion ReadDispersion(YamlReader& w, const std::string& base_dir) {
   static const std::vector<std::string> kKinds = {"choice", "date_uniform", "grid", "normal", "tle_catalog", "uniform"};
   std::vector<std::string> allowed = kKinds;
   allowed.insert(allowed.end(), {"key", "name"});
@@ -170,7 +171,7 @@ Dispersion ReadDispersion(YamlReader& w, const std::string& spec_path) {
       d.kind = s.Bool("grid", false) ? DispersionKind::kGrid : DispersionKind::kChoice;
       d.from_tle_catalog = true;
       fs::path path(RequiredText(s, "file"));
-      if (path.is_relative()) path = fs::path(spec_path).parent_path() / path;
+      if (path.is_relative()) path = fs::path(base_dir) / path;
       // The absolute path the runs' overrides name: the catalogue is parsed once for all of them.
       const std::string absolute = fs::absolute(path).lexically_normal().string();
       std::shared_ptr<const TleCatalog> catalog;
@@ -283,6 +284,14 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   const std::string file = ClipForMessage(path);  // messages quote at most 80 bytes of the path
   const YAML::Node root = ParseYamlDocument(text, file);
   RejectDuplicateKeys(root, file);
+  return LoadCampaignSpecFromNode(root, {path, fs::path(path).parent_path().string(), text}, cli_overrides, runs);
+}
+
+CampaignSpec LoadCampaignSpecFromNode(const YAML::Node& root, const CampaignSource& source,
+                                      const std::vector<std::string>& cli_overrides, std::optional<long long> runs) {
+  const std::string& path = source.file;
+  const std::string& text = source.text;
+  const std::string file = ClipForMessage(path);
   YamlReader top(root.IsMap() ? root : YAML::Node(YAML::NodeType::Undefined), "",
                  std::make_shared<const YamlSource>(YamlSource{file, {}}));
   if (!root.IsMap()) throw InputError(file + ": a campaign spec must be a YAML map (base, runs, seed, set, dispersions)");
@@ -292,7 +301,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
 
   if (!top.Has("base")) top.Fail("base", "is required (the `magsim run` scenario the campaign disperses)");
   const fs::path base = RequiredText(top, "base");
-  spec.base_path = base.is_absolute() ? base.string() : (fs::path(path).parent_path() / base).lexically_normal().string();
+  spec.base_path = base.is_absolute() ? base.string() : (fs::path(source.base_dir) / base).lexically_normal().string();
 
   if (runs) {
     if (*runs < 1 || *runs > kMaxCampaignRuns) {
@@ -324,7 +333,7 @@ CampaignSpec LoadCampaignSpec(const std::string& path, const std::vector<std::st
   {
     std::set<std::string> names;
     for (YamlReader& entry : top.Elements("dispersions", "must be a list of {key, <distribution>} entries")) {
-      spec.dispersions.push_back(ReadDispersion(entry, path));
+      spec.dispersions.push_back(ReadDispersion(entry, source.base_dir));
       if (!names.insert(spec.dispersions.back().name).second) {
         entry.FailHere("duplicate name " + QuoteForMessage(spec.dispersions.back().name));
       }
