@@ -15,6 +15,10 @@ add_library(magsim_studies
   degree_cost.cpp
   detumble_gain.cpp
   sensor_sweep.cpp
+  parallel_runs.cpp
+  model_grid.cpp
+  degree_penalty.cpp
+  determination_vs_model.cpp
 )
 # magsim_montecarlo: sensor_sweep summarises its seeds with mc::Describe (sim/montecarlo/statistics.hpp).
 target_link_libraries(magsim_studies PUBLIC magsim_environment magsim_outputs magsim_montecarlo CLI11::CLI11)

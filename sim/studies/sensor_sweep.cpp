@@ -14,21 +14,17 @@
 // deliver), and the penalty of dipole and mag against igrf (sim/run_outputs.hpp ComputeLoopPenalties).
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <exception>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "core/constants.hpp"
 #include "sim/engine/closed_loop.hpp"
 #include "sim/io/general_format.hpp"
-#include "sim/io/progress.hpp"
 #include "sim/montecarlo/statistics.hpp"
 #include "sim/outputs/run_outputs.hpp"
+#include "sim/studies/parallel_runs.hpp"
 #include "sim/studies/studies.hpp"
 #include "sim/studies/study_config.hpp"
 
@@ -140,31 +136,8 @@ RunOutcome FlyRun(const SweepOrbit& orbit, const SweepRun& run, const std::array
 std::vector<RunOutcome> FlyAll(const std::vector<SweepOrbit>& orbits, const std::vector<SweepRun>& runs,
                                const std::array<double, 3>& pattern, int threads) {
   std::vector<RunOutcome> outcomes(runs.size());
-  Progress progress("sensor_sweep", "runs", static_cast<long long>(runs.size()), true, 1.0);
-  std::mutex mutex;
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  const auto work = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      try {
-        outcomes[i] = FlyRun(orbits[runs[i].orbit], runs[i], pattern);
-        const std::lock_guard<std::mutex> lock(mutex);
-        progress.Tick();
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next = runs.size();
-      }
-    }
-  };
-  const int n = std::max(1, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()));
-  {
-    std::vector<std::jthread> pool;
-    for (int t = 1; t < n; ++t) pool.emplace_back(work);
-    work();
-  }
-  if (failure) std::rethrow_exception(failure);
-  progress.Finish(false);
+  RunIndexedInParallel(runs.size(), threads, "sensor_sweep", "runs",
+                       [&](std::size_t i) { outcomes[i] = FlyRun(orbits[runs[i].orbit], runs[i], pattern); });
   return outcomes;
 }
 

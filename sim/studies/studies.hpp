@@ -30,6 +30,8 @@ void RunTruncation(StudyRun& run);           // Filipski & Varatharajoo, Figs. 3
 void RunDegreeCost(StudyRun& run);           // accuracy vs evaluation time, degrees 1-13
 void RunDetumbleGain(StudyRun& run);         // B-dot detumble time vs gain
 void RunSensorSweep(StudyRun& run);          // model or magnetometer: one sensor error at a time
+void RunDegreePenalty(StudyRun& run);        // closed-loop effort penalty vs on-board degree
+void RunDeterminationVsModel(StudyRun& run); // determination and pointing error vs on-board degree
 
 struct StudyEntry {
   std::string_view name;      ///< the `study:` value and the configs/studies/<name>.yaml stem

@@ -15,6 +15,9 @@ std::span<const StudyEntry> StudyRegistry() {
       {"degree_cost", "accuracy vs on-board cost, degrees 1-13", RunDegreeCost},
       {"detumble_gain", "B-dot detumble time vs k/k* (Avanzini & Giulietti 2012)", RunDetumbleGain},
       {"sensor_sweep", "model or magnetometer: penalty vs one sensor error at a time", RunSensorSweep},
+      {"degree_penalty", "closed-loop effort penalty vs on-board field degree over orbits and epochs", RunDegreePenalty},
+      {"determination_vs_model", "attitude determination and pointing error vs on-board field degree",
+       RunDeterminationVsModel},
   };
   return kStudies;
 }
