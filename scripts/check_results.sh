@@ -4,7 +4,9 @@
 #   scripts/check_results.sh [--full] [--update] [--only NAME,NAME] [--bin MAGSIM] [--threads N]
 # What is regenerated, at the committed settings (the configs the results were made from):
 #   studies     every configs/studies/*.yaml with a results/<study>/ directory; detumble_gain
-#               (888 runs of 8 h, minutes) only with --full
+#               (888 runs of 8 h, minutes) only with --full; degree_penalty, degree_penalty_i45 and
+#               determination_vs_model (224, 192 and 144 closed-loop runs of 16 loops) take ≈ 3.5 min
+#               of CPU together
 #   degree_cost/recommend_150nT.csv   `magsim field --recommend-degree` as scripts/run_studies.sh
 #   campaigns   results/mc_*: mc_detumble whole; mc_orbits, mc_near_polar and mc_sensors as a
 #               prefix of PREFIX_RUNS runs (run i depends only on (seed, i), so the first N rows of

@@ -341,9 +341,107 @@ def sensor_sweep(d, s):
     panels("median torque error ∫|τ_applied − T_c| dt: what each loop's allocation failed to deliver",
            "sensor_sweep_torque_error.png", "torque error [N·m·s] (floor 1e-6)", torque_error)
 
+
+def grid_model_labels(names):
+    """Short tick labels for the on-board models of the grid studies (degree_N → N)."""
+    short = {"simplified_dipole": "SD", "centered_dipole": "CD", "reference": "ref"}
+    return [short.get(n, n.replace("degree_", "")) for n in names]
+
+
+def degree_penalty(d, s):
+    t = read_csv(os.path.join(d, "degree_penalty.csv"))
+    groups = list(dict.fromkeys(t["inclination_deg"]))
+    models = list(dict.fromkeys(t["model"]))
+
+    def col(group, key):
+        return [float(v) if v != "" else float("nan")
+                for g, v in zip(t["inclination_deg"], t[key]) if g == group]
+
+    n = len(groups)
+    cols = 3
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.4 * rows), squeeze=False, sharey=True)
+    fig.suptitle("roll+yaw effort penalty against the full model flown on board: median, p25–p75 (box), p5–p95 (bars)")
+    x = list(range(len(models)))
+    for k, g in enumerate(groups):
+        ax = axes[k // cols][k % cols]
+        med, p25, p75 = col(g, "penalty_median_percent"), col(g, "penalty_p25_percent"), col(g, "penalty_p75_percent")
+        p5, p95 = col(g, "penalty_p5_percent"), col(g, "penalty_p95_percent")
+        ax.vlines(x, p5, p95, color="tab:gray", lw=1)
+        ax.bar(x, [b - a for a, b in zip(p25, p75)], bottom=p25, color="tab:blue", alpha=0.5, width=0.6)
+        ax.plot(x, med, "k_", markersize=10)
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_yscale("symlog", linthresh=0.1)
+        ax.set_xticks(x, grid_model_labels(models), fontsize=7)
+        ax.set_title("all orbits" if g == "all" else f"inclination {g}°", fontsize=9)
+        ax.set_ylabel("penalty [%]")
+    for k in range(n, rows * cols):
+        axes[k // cols][k % cols].axis("off")
+    save(fig, d, "degree_penalty_distribution.png")
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4))
+    for g in groups:
+        style = dict(color="k", lw=2) if g == "all" else dict(lw=0.9)
+        a1.plot(x, [100 * v for v in col(g, "not_converged_fraction")], marker=".", label=g, **style)
+        a2.plot(x, col(g, "settling_time_median_s"), marker=".", label=g, **style)
+    a1.set_ylabel("not converged [% of runs]")
+    a2.set_ylabel("median settling time (0.1° band) [s]")
+    for a in (a1, a2):
+        a.set_xticks(x, grid_model_labels(models), fontsize=7)
+        a.set_xlabel("on-board model (SD simplified dipole, CD centered dipole, N degree, ref truth)")
+        a.legend(title="inclination [°]", fontsize=7)
+    save(fig, d, "degree_penalty_convergence.png")
+
+
+def determination_vs_model(d, s):
+    t = read_csv(os.path.join(d, "determination_vs_model.csv"))
+    sets = list(dict.fromkeys(t["sensors"]))
+    models = list(dict.fromkeys(t["model"]))
+    x = list(range(len(models)))
+
+    def col(sensors, key):
+        return [float(v) if v != "" else float("nan") for g, v in zip(t["sensors"], t[key]) if g == sensors]
+
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.2))
+    for k, sensors in enumerate(sets):
+        c = f"C{k}"
+        axes[0].plot(x, col(sensors, "determination_rms_median_deg"), marker="o", color=c, label=f"{sensors} median")
+        axes[0].plot(x, col(sensors, "determination_rms_p95_deg"), ls="--", color=c, label=f"{sensors} p95")
+        axes[1].plot(x, col(sensors, "pointing_rms_after_settle_median_deg"), marker="o", color=c, label=f"{sensors} median")
+        axes[1].plot(x, [100 * v for v in col(sensors, "not_converged_fraction")], ls=":", color=c,
+                     label=f"{sensors} not converged [%]")
+        axes[2].plot(x, col(sensors, "penalty_median_percent"), marker="o", color=c, label=sensors)
+    axes[0].set_ylabel("determination error RMS [°]")
+    axes[0].set_yscale("log")
+    axes[1].set_ylabel("pointing RMS after settling [°]; not converged [%]")
+    axes[1].set_yscale("log")
+    axes[2].set_ylabel("median roll+yaw effort penalty [%]")
+    axes[2].set_yscale("symlog", linthresh=0.1)
+    for a in axes:
+        a.set_xticks(x, grid_model_labels(models), fontsize=7)
+        a.set_xlabel("on-board model (SD, CD, degree N, ref = truth)")
+        a.legend(fontsize=7)
+    save(fig, d, "determination_vs_degree.png")
+
+    runs = read_csv(os.path.join(d, "determination_runs.csv"))
+    fig, axes = plt.subplots(1, len(sets), figsize=(6 * len(sets), 4), squeeze=False, sharey=True)
+    for k, sensors in enumerate(sets):
+        ax = axes[0][k]
+        for j, model in enumerate(["degree_4", "degree_6", "degree_8", "reference"]):
+            pts = [(float(b), float(e)) for sn, m, b, e in zip(runs["sensors"], runs["model"], runs["beta_deg"],
+                                                               runs["determination_rms_deg"])
+                   if sn == sensors and m == model and e != ""]
+            ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=12, color=f"C{j}", label=model)
+        ax.set_yscale("log")
+        ax.set_xlabel("β angle at the epoch [°]")
+        ax.set_ylabel("determination error RMS [°]")
+        ax.set_title(sensors, fontsize=9)
+        ax.legend(fontsize=7)
+    save(fig, d, "determination_vs_beta.png")
+
 PLOTS = {f.__name__: f for f in [table2_verification, models_along_orbit, inclination_sweep, altitude_sweep, altitude_inclination,
                                  linear_vs_nonlinear, maneuver, truncation, degree_cost, detumble_gain,
-                                 sensor_sweep]}
+                                 sensor_sweep, degree_penalty, determination_vs_model]}
 
 
 def main(argv):

@@ -11,7 +11,8 @@ if [[ -z "$bin" ]]; then
   bin="${MAGSIM_BUILD_DIR:-$root/build}/sim/magsim"
 fi
 studies=(table2_verification models_along_orbit inclination_sweep altitude_sweep altitude_inclination
-         linear_vs_nonlinear maneuver truncation degree_cost detumble_gain sensor_sweep)
+         linear_vs_nonlinear maneuver truncation degree_cost detumble_gain sensor_sweep degree_penalty
+         determination_vs_model degree_penalty_i45)
 for s in "${studies[@]}"; do
   "$bin" study "configs/studies/$s.yaml" --output "results/$s"
   /usr/bin/python3 "$root/scripts/plot_study.py" "results/$s" >/dev/null

@@ -40,13 +40,11 @@ constexpr CrudeIqr kCrudeIqrAt45[] = {{1, -22.0, 20.0}, {3, -3.0, 1.4}, {8, -0.1
 
 void RunDegreePenalty(StudyRun& run) {
   YamlReader& r = run.config;
-  ModelGridDefaults defaults;
-  defaults.scenario = "configs/paper_maneuver.yaml";
-  defaults.epochs = {"2016-01-01T00:00:00Z", "2017-07-01T00:00:00Z", "2019-01-01T00:00:00Z"};
-  defaults.inclinations_deg = {0, 15, 30, 45, 60, 75, 90, 97.4};
-  defaults.raans_deg = {0, 90, 180, 270};
-  defaults.arg_latitudes_deg = {0, 90, 180, 270};
-  ModelGridSpec spec = ReadModelGridKeys(r, defaults);
+  ModelGridSpec spec = ReadModelGridKeys(r, {.scenario = "configs/paper_maneuver.yaml",
+                                              .epochs = {"2016-01-01T00:00:00Z", "2018-07-01T00:00:00Z"},
+                                              .inclinations_deg = {0, 30, 45, 60, 75, 90, 97.4},
+                                              .raans_deg = {0, 90, 180, 270},
+                                              .arg_latitudes_deg = {0, 90, 180, 270}});
   r.RejectUnknownKeys();
   const ModelGrid grid = BuildModelGrid(r, std::move(spec));
   const ModelGridSpec& g = grid.spec;
@@ -98,18 +96,7 @@ void RunDegreePenalty(StudyRun& run) {
   }
 
   JsonWriter& j = run.results;
-  j.String("scenario", g.scenario_path);
-  j.Number("duration_s", grid.configs.front().duration_s);
-  j.Number("step_s", grid.configs.front().step_s);
-  j.Integer("runs", static_cast<long long>(grid.points.size()));
-  j.Integer("loops_per_run", static_cast<long long>(g.models.size()));
-  j.BeginArray("epochs");
-  for (const std::string& e : g.epochs) j.String("", e);
-  j.EndArray();
-  j.Numbers("inclination_deg", g.inclinations_deg);
-  j.Numbers("raan_deg", g.raans_deg);
-  j.Numbers("arg_latitude_deg", g.arg_latitudes_deg);
-  j.Integer("seeds", g.seeds);
+  WriteModelGridDescription(j, grid);
   j.String("penalty_definition", "100 (E_model - E_reference) / E_reference of the applied roll+yaw effort, per run; "
                                  "only runs whose model and reference loops both finished");
   j.String("not_converged_definition", "the loop stopped (rate_bound, non_finite) or did not stay within "

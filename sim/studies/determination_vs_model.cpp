@@ -60,13 +60,11 @@ void CheckScenarioSensors(YamlReader& r, const std::string& path, const std::vec
 
 void RunDeterminationVsModel(StudyRun& run) {
   YamlReader& r = run.config;
-  ModelGridDefaults defaults;
-  defaults.scenario = "configs/determination_mekf.yaml";
-  defaults.epochs = {"2016-01-01T00:00:00Z", "2018-04-01T00:00:00Z"};
-  defaults.inclinations_deg = {30, 60, 97.4};
-  defaults.raans_deg = {0, 60, 120, 180, 240, 300};
-  defaults.seeds = 2;
-  ModelGridSpec spec = ReadModelGridKeys(r, defaults);
+  ModelGridSpec spec = ReadModelGridKeys(r, {.scenario = "configs/determination_mekf.yaml",
+                                              .epochs = {"2016-01-01T00:00:00Z", "2018-04-01T00:00:00Z"},
+                                              .inclinations_deg = {30, 60, 97.4},
+                                              .raans_deg = {0, 60, 120, 180, 240, 300},
+                                              .seeds = 2});
   const std::vector<std::string> set_names = r.StringList("sensor_sets", {kSensorSetNames[0], kSensorSetNames[1]});
   r.Require(!set_names.empty() && set_names.size() <= 2, "sensor_sets", "needs 1 or 2 of gyro_magnetometer, gyro_magnetometer_sun");
   std::vector<std::size_t> sets;
@@ -123,15 +121,7 @@ void RunDeterminationVsModel(StudyRun& run) {
                                        "determination_fraction", "pointing_runs", "pointing_degree", "pointing_fraction",
                                        "named_models_meeting_determination", "named_models_meeting_pointing"});
   JsonWriter& j = run.results;
-  j.String("scenario", g.scenario_path);
-  j.Number("duration_s", grid.configs.front().duration_s);
-  j.Number("step_s", grid.configs.front().step_s);
-  j.Integer("runs", static_cast<long long>(grid.points.size()));
-  j.Integer("loops_per_run", static_cast<long long>(g.models.size()));
-  j.Numbers("inclination_deg", g.inclinations_deg);
-  j.Numbers("raan_deg", g.raans_deg);
-  j.Numbers("arg_latitude_deg", g.arg_latitudes_deg);
-  j.Integer("seeds", g.seeds);
+  WriteModelGridDescription(j, grid);
   j.Number("required_fraction", required_fraction);
   j.String("determination_definition", "RMS over the control samples of the angle of the MEKF's attitude error");
   j.String("pointing_definition", "RMS of the true pointing error (max over the 3-2-1 axes) after the settle time; "

@@ -1,6 +1,7 @@
 #include "sim/studies/model_grid.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "core/constants.hpp"
@@ -92,6 +93,10 @@ GridLoopResult LoopResult(const RunSummary& s, const LoopMetrics& m) {
 ModelGridSpec ReadModelGridKeys(YamlReader& r, const ModelGridDefaults& d) {
   ModelGridSpec g;
   g.scenario_path = r.String("scenario", d.scenario);
+  g.model = r.String("model", "");
+  r.Require(std::all_of(g.model.begin(), g.model.end(),
+                        [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '/'; }),
+            "model", "must be a model name or path of letters, digits, _, -, . and /");
   g.duration_s = ReadBounded(r, "duration_s", 0.0, 0.0, 1e7);
   g.epochs = r.StringList("epochs", d.epochs);
   r.Require(!g.epochs.empty() && g.epochs.size() <= 50, "epochs", "needs 1 to 50 UTC ISO-8601 epochs");
@@ -152,6 +157,24 @@ ModelGrid BuildModelGrid(YamlReader& r, ModelGridSpec spec,
                 std::to_string(kMaxGridRuns) + " runs");
   std::vector<std::string> sets = {"output.log_interval_s=0"};
   if (spec.duration_s > 0.0) sets.push_back("duration_s=" + FormatDouble(spec.duration_s));
+  if (!spec.model.empty()) {
+    // The truth at its full degree; the scenario's own loops name their own models and are replaced below.
+    ScenarioConfig probe;
+    try {
+      probe = LoadScenarioConfig(spec.scenario_path, sets);
+    } catch (const InputError& e) {
+      r.Fail("scenario", e.what());
+    }
+    try {
+      (void)LoadModel(spec.model, probe.field.data_dir);
+    } catch (const InputError& e) {
+      r.Fail("model", e.what());
+    }
+    // The scenario's loops name their own files (valid perhaps not at the grid's epochs): one
+    // placeholder loop on the new truth stands in until BuildModelGrid replaces them.
+    const std::string truth = "{model: " + spec.model + ", kind: reference}";
+    sets.insert(sets.end(), {"field.truth=" + truth, "loops=[{name: reference, actuation: allocation, model: " + truth + "}]"});
+  }
   ScenarioConfig base;
   try {
     base = LoadScenarioConfig(spec.scenario_path, sets);
@@ -219,6 +242,23 @@ ModelGrid BuildModelGrid(YamlReader& r, ModelGridSpec spec,
   }
   grid.spec = std::move(spec);
   return grid;
+}
+
+void WriteModelGridDescription(JsonWriter& j, const ModelGrid& grid) {
+  const ModelGridSpec& g = grid.spec;
+  j.String("scenario", g.scenario_path);
+  j.String("truth_model", grid.configs.front().field.truth.model);
+  j.Number("duration_s", grid.configs.front().duration_s);
+  j.Number("step_s", grid.configs.front().step_s);
+  j.Integer("runs", static_cast<long long>(grid.points.size()));
+  j.Integer("loops_per_run", static_cast<long long>(g.models.size()));
+  j.BeginArray("epochs");
+  for (const std::string& e : g.epochs) j.String("", e);
+  j.EndArray();
+  j.Numbers("inclination_deg", g.inclinations_deg);
+  j.Numbers("raan_deg", g.raans_deg);
+  j.Numbers("arg_latitude_deg", g.arg_latitudes_deg);
+  j.Integer("seeds", g.seeds);
 }
 
 std::vector<GridLoopResult> FlyGridPoint(const ModelGrid& grid, const GridPoint& point) {

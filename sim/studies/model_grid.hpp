@@ -8,7 +8,8 @@
 /// `reference`: the scenario's truth field flown on board, against which every penalty is taken
 /// (100 (E_loop − E_reference)/E_reference of the applied roll+yaw effort, sim/outputs/run_outputs.hpp).
 ///
-/// Grid keys (docs/studies.md): `scenario`, `duration_s`, `epochs` (UTC ISO-8601 texts),
+/// Grid keys (docs/studies.md): `scenario`, `model` (replaces the scenario's truth), `duration_s`,
+/// `epochs` (UTC ISO-8601 texts),
 /// `inclination_deg`, `raan_deg`, `arg_latitude_deg` (lists), `seeds`, `first_seed`, `degrees: {from, to, step}`,
 /// `named_models` (simplified_dipole, centered_dipole). Orbits are the scenario's circular orbit at
 /// each inclination (not sun-synchronous), RAAN and starting argument of latitude; the on-board models are truncations of the
@@ -22,6 +23,7 @@
 
 #include "environment/field_spec.hpp"
 #include "sim/config/scenario_config.hpp"
+#include "sim/io/json_writer.hpp"
 #include "sim/io/yaml_reader.hpp"
 #include "sim/montecarlo/statistics.hpp"
 #include "sim/outputs/run_outputs.hpp"
@@ -47,6 +49,7 @@ struct ModelGridDefaults {
 
 struct ModelGridSpec {
   std::string scenario_path;
+  std::string model;       ///< truth coefficient file (name or path); empty: the scenario's field.truth
   double duration_s{0.0};  ///< 0: the scenario's own [s]
   std::vector<std::string> epochs;
   std::vector<double> inclinations_deg;
@@ -101,6 +104,10 @@ struct ModelGrid {
 /// Errors are located at the study key they come from (scenario, epochs, degrees, …).
 ModelGrid BuildModelGrid(YamlReader& r, ModelGridSpec spec,
                          const std::function<void(ScenarioConfig&, std::size_t variant)>& variant = {});
+
+/// Writes the grid's description into summary.json's results: scenario, truth model, duration and
+/// step, run and loop counts, and the lists of epochs, inclinations, RAANs, starts and the seed count.
+void WriteModelGridDescription(JsonWriter& j, const ModelGrid& grid);
 
 /// Flies every point on `threads` threads (0: all cores); result[point][model].
 std::vector<std::vector<GridLoopResult>> FlyModelGrid(const ModelGrid& grid, const std::string& label, int threads);

@@ -98,6 +98,8 @@ TEST(ModelGridStudies, BadKeysAreLocatedAndWriteNothing) {
       {dp + "degrees: {from: 1.5, to: 2.5, step: 1}\n", ": degrees = {from: 1.5, to: 2.5, step: 1}: values must be integers"},
       {dp + "named_models: [dipole, tripole]\n", ":3:15: named_models = [dipole, tripole]: entries must be simplified_dipole"},
       {dp + "named_models: [dipole, dipole]\n", ":3:15: named_models = [dipole, dipole]: entries must be unique"},
+      {dp + "model: IGRF99\n", ":3:8: model = IGRF99: model \"IGRF99\": no coefficient file found"},
+      {dp + "model: \"a b\"\n", ":3:8: model = a b: must be a model name or path"},
       {dp + "seeds: 0\n", ":3:8: seeds = 0: must be an integer within [1, 1000]"},
       {dp + "duration_s: -1\n", ":3:13: duration_s = -1: must be within [0, 1e+07]"},
       {dp + "sensor_sets: [gyro_magnetometer]\n", ":3:1: sensor_sets: unknown key"},
