@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -207,6 +208,22 @@ inline std::vector<std::string> NonEmptyLines(const std::string& text) {
     if (!line.empty()) lines.push_back(line);
   }
   return lines;
+}
+
+/// The rows of a CSV file as column name → cell; throws when a row's length differs from the header's.
+inline std::vector<std::map<std::string, std::string>> CsvRows(const std::string& path) {
+  const std::vector<std::string> lines = NonEmptyLines(ReadText(path));
+  if (lines.empty()) throw std::runtime_error(path + ": no header");
+  const std::vector<std::string> header = SplitCsv(lines.front());
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> cells = SplitCsv(lines[i]);
+    if (cells.size() != header.size()) throw std::runtime_error(path + ": line " + std::to_string(i + 1) + " has the wrong cell count");
+    std::map<std::string, std::string> row;
+    for (std::size_t c = 0; c < header.size(); ++c) row[header[c]] = cells[c];
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 }  // namespace magsim_test

@@ -18,10 +18,8 @@
 
 namespace {
 
-using magsim_test::NonEmptyLines;
 using magsim_test::ReadText;
 using magsim_test::ShellQuote;
-using magsim_test::SplitCsv;
 using magsim_test::TempDir;
 using Row = std::map<std::string, std::string>;
 
@@ -45,19 +43,7 @@ std::vector<std::string> TinyDetermination() {
           "accuracy_deg=[5, 0.5]"};
 }
 
-std::vector<Row> ReadRows(const std::string& path) {
-  const std::vector<std::string> lines = NonEmptyLines(ReadText(path));
-  const std::vector<std::string> header = SplitCsv(lines.at(0));
-  std::vector<Row> rows;
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> cells = SplitCsv(lines[i]);
-    EXPECT_EQ(cells.size(), header.size()) << path << " line " << i + 1;
-    Row row;
-    for (std::size_t c = 0; c < header.size() && c < cells.size(); ++c) row[header[c]] = cells[c];
-    rows.push_back(row);
-  }
-  return rows;
-}
+std::vector<Row> ReadRows(const std::string& path) { return magsim_test::CsvRows(path); }
 
 std::vector<Row> RowsOf(const std::vector<Row>& rows, const std::string& model) {
   std::vector<Row> out;

@@ -17,7 +17,6 @@ namespace {
 using magsim_test::NonEmptyLines;
 using magsim_test::ReadText;
 using magsim_test::ShellQuote;
-using magsim_test::SplitCsv;
 using magsim_test::TempDir;
 
 const std::string kScenario = std::string(MAGSIM_SOURCE_DIR) + "/configs/paper_maneuver.yaml";
@@ -31,19 +30,7 @@ std::vector<std::string> TinySweep() {
 }
 
 // sensor_sweep.csv as rows of column name → cell.
-std::vector<std::map<std::string, std::string>> ReadRows(const std::string& path) {
-  const std::vector<std::string> lines = NonEmptyLines(ReadText(path));
-  const std::vector<std::string> header = SplitCsv(lines.at(0));
-  std::vector<std::map<std::string, std::string>> rows;
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> cells = SplitCsv(lines[i]);
-    EXPECT_EQ(cells.size(), header.size()) << "line " << i + 1;
-    std::map<std::string, std::string> row;
-    for (std::size_t c = 0; c < header.size() && c < cells.size(); ++c) row[header[c]] = cells[c];
-    rows.push_back(row);
-  }
-  return rows;
-}
+std::vector<std::map<std::string, std::string>> ReadRows(const std::string& path) { return magsim_test::CsvRows(path); }
 
 // Truth: the input contract of docs/studies.md and the project's error-message rule — a bad study key names
 // file:line:column, the key and the rule, `magsim study` exits with status 2, and nothing is
