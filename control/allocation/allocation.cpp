@@ -5,6 +5,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>  // cross()
 
+#include "control/laws/magnetic_only.hpp"
+
 namespace magsim {
 AllocationResult AllocateEq24(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B, double singular_fraction) {
   AllocationResult out;
@@ -67,6 +69,18 @@ AllocationResult AllocateCrossProduct(const Eigen::Vector3d& T_c, const Eigen::V
   }
   out.m_B_Am2 = m;
   out.tau_wheel_Nm = T_c.y() - m.cross(B).y();
+  return out;
+}
+
+AllocationResult AllocatePerpendicular(const Eigen::Vector3d& T_c, const Eigen::Vector3d& B,
+                                       const std::array<bool, 3>& rod_axes) {
+  AllocationResult out;
+  out.near_singular = !(B.squaredNorm() > 0.0);
+  Eigen::Vector3d m = MagneticOnlyDipole_B_Am2(T_c, B);
+  for (int i = 0; i < 3; ++i) {
+    if (!rod_axes[static_cast<std::size_t>(i)]) m[i] = 0.0;
+  }
+  out.m_B_Am2 = m;
   return out;
 }
 

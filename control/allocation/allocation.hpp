@@ -48,4 +48,12 @@ AllocationResult AllocateLeastSquares(const Eigen::Vector3d& T_c_B_Nm, const Eig
 AllocationResult AllocateCrossProduct(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
                                       const std::array<bool, 3>& rod_axes = {true, true, true});
 
+/// Magnetic torque only (no wheel): m = B × T_c / |B|² (control/laws/magnetic_only.hpp
+/// MagneticOnlyDipole_B_Am2), so m × B is the part of T_c perpendicular to B and nothing along B;
+/// τ_w = 0 always. For a spacecraft without a wheel (actuators.wheel.present: false) and three rods
+/// (the Lovera–Astolfi three-axis law). rod_axes as cross_product: a missing rod's dipole is 0. |B| = 0
+/// returns zeros and near_singular. Never throws, never NaN/inf for finite inputs.
+AllocationResult AllocatePerpendicular(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_model_B_T,
+                                       const std::array<bool, 3>& rod_axes = {true, true, true});
+
 }  // namespace magsim

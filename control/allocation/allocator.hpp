@@ -12,6 +12,7 @@
 
 #include "control/allocation/allocation.hpp"
 #include "control/laws/control_law.hpp"
+#include "control/laws/rod_limits.hpp"
 #include "core/schema.hpp"
 
 namespace magsim {
@@ -30,16 +31,19 @@ struct AllocationMethod {
   std::string_view name;   ///< the word of `allocation.method`
   std::string_view doc;
   bool needs_xz_rods;      ///< divides by B_y with rods on x and z (allocation.hpp)
+  bool uses_wheel;         ///< commands wheel torque (perpendicular does not)
   std::unique_ptr<Allocator> (*make)(const AllocationConfig& config, const std::array<bool, 3>& rod_axes);
 };
 
 /// The registry: every allocation method, in the order the docs list them.
-extern const std::array<AllocationMethod, 3> kAllocationMethods;
+extern const std::array<AllocationMethod, 4> kAllocationMethods;
 
 struct AllocationConfig {              // section `allocation`
   const AllocationMethod* method{&kAllocationMethods[0]};
   double singular_fraction{kDefaultSingularFraction};  ///< eq24: |B_y| below this fraction of |B| is near-singular [-]
   double regularization{1e-6};         ///< least_squares: λ = regularization·|B|² [-]
+  bool limit_rods{false};              ///< the flight software limits the dipole before the wheel closes y [-]
+  bool limit_rods_given{false};
 
   template <class V>
   void Describe(V& v) {
@@ -49,6 +53,9 @@ struct AllocationConfig {              // section `allocation`
     v(Number("singular_fraction", singular_fraction).In(Range::Open(0, 1))
           .Doc("eq24: |B_y|/|B| below this counts as near-singular and B_y is clamped to it"));
     v(Number("regularization", regularization).In(Range::Open(0, 1)).Doc("least_squares: damping λ/|B|²"));
+    v(Bool("limit_rods", limit_rods).Given(&limit_rods_given)
+          .Doc("true: the flight software scales the dipole into the rod limits (direction kept) and the wheel closes "
+               "y against the limited rods, τ_w = T_c,y − (m × B)_y; false: the hardware clips after the allocation"));
   }
 };
 
@@ -59,6 +66,15 @@ inline std::unique_ptr<Allocator> MakeAllocator(const AllocationConfig& config, 
 
 /// The stage: allocates law.T_c_B_Nm and adds law.m_direct_B_Am2 when the law has a direct dipole;
 /// a direct dipole with T_c = 0 (B-dot) is commanded as it is, with zero wheel torque.
-AllocationResult AllocateLawOutput(const Allocator& allocator, const LawOutput& law, const Eigen::Vector3d& B_used_B_T);
+/// With `rod_limits` (allocation.limit_rods) and a torque demand, the summed dipole is limited as the
+/// hardware will limit it (rod_limits.hpp LimitKeepingDirection: drop, then scale keeping the
+/// direction), and a method that uses the wheel (wheel_closes_y) recomputes its torque from the
+/// limited dipole: τ_w = T_c,y − (m_lim × B)_y, the y-row of m × B + τ_w ŷ = T_c. Why: when B_y is
+/// small, Eq. 24 asks for dipoles far beyond the limits together with a wheel torque that cancels their
+/// large y torque; the hardware then scales the rods down, the cancellation fails and the whole
+/// excess lands on pitch. Limiting first keeps the y torque exact (x and z are then what the limited
+/// rods make).
+AllocationResult AllocateLawOutput(const Allocator& allocator, const LawOutput& law, const Eigen::Vector3d& B_used_B_T,
+                                   const RodSet* rod_limits = nullptr, bool wheel_closes_y = true);
 
 }  // namespace magsim

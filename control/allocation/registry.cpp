@@ -38,12 +38,18 @@ std::unique_ptr<Allocator> MakeCrossProduct(const AllocationConfig&, const std::
   return Make([rod_axes](V T, V B) { return AllocateCrossProduct(T, B, rod_axes); });
 }
 
+std::unique_ptr<Allocator> MakePerpendicular(const AllocationConfig&, const std::array<bool, 3>& rod_axes) {
+  return Make([rod_axes](V T, V B) { return AllocatePerpendicular(T, B, rod_axes); });
+}
+
 }  // namespace
 
-const std::array<AllocationMethod, 3> kAllocationMethods{{
-    {"eq24", "paper Eq. 24: rods on x and z, the wheel closes y (divides by B_y)", true, &MakeEq24},
-    {"least_squares", "damped least squares of [B×] with the wheel, robust as B_y → 0", true, &MakeLeastSquares},
-    {"cross_product", "m = B × T_c / |B|² on any rods; the wheel takes T_c,y", false, &MakeCrossProduct},
+const std::array<AllocationMethod, 4> kAllocationMethods{{
+    {"eq24", "paper Eq. 24: rods on x and z, the wheel closes y (divides by B_y)", true, true, &MakeEq24},
+    {"least_squares", "damped least squares of [B×] with the wheel, robust as B_y → 0", true, true, &MakeLeastSquares},
+    {"cross_product", "m = B × T_c / |B|² on any rods; the wheel takes T_c,y", false, true, &MakeCrossProduct},
+    {"perpendicular", "m = B × T_c / |B|² on any rods, no wheel torque: only T_c's part ⊥ B is made", false, false,
+     &MakePerpendicular},
 }};
 
 }  // namespace magsim

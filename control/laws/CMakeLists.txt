@@ -17,6 +17,7 @@ add_library(magsim_control_laws
   magnetic_only.cpp
   momentum_bias.cpp
   acquisition_exit.cpp
+  quaternion_attitude_law.cpp
 )
 target_include_directories(magsim_control_laws PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 # magsim_dynamics: the unloading lever uses the plant's gravity-gradient torque.

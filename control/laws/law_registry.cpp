@@ -3,6 +3,7 @@
 
 #include "control/laws/bdot_law.hpp"
 #include "control/laws/pd_attitude_law.hpp"
+#include "control/laws/quaternion_attitude_law.hpp"
 #include "core/check.hpp"
 
 namespace magsim {
@@ -14,13 +15,19 @@ std::unique_ptr<ControlLaw> MakePd(const LawContext& c) {
                                          c.initial_attitude_rad);
 }
 
+std::unique_ptr<ControlLaw> MakeQuaternionPd(const LawContext& c) {
+  return std::make_unique<QuaternionAttitudeLaw>(c.quaternion_pd, c.inertia_kgm2);
+}
+
 std::unique_ptr<ControlLaw> MakeBdot(const LawContext& c) { return std::make_unique<BdotLaw>(c.bdot, c.rods); }
 
 }  // namespace
 
-const std::array<ControlLawEntry, 2> kControlLaws{{
+const std::array<ControlLawEntry, 3> kControlLaws{{
     {"bdot", "B-dot detumbling through the rods (section `bdot`)", LawRole::kDetumble, &MakeBdot},
     {"pd", "the paper's filtered PD on the estimated 3-2-1 angles (section `controller`)", LawRole::kPointing, &MakePd},
+    {"quaternion_pd", "large-angle quaternion feedback u = −K q_e − C ω_e to a target (section `quaternion_pd`)",
+     LawRole::kPointing, &MakeQuaternionPd},
 }};
 
 const ControlLawEntry& LawNamed(std::string_view name) {

@@ -11,6 +11,7 @@
 #include "control/laws/bdot.hpp"
 #include "control/laws/control_law.hpp"
 #include "control/laws/controller_config.hpp"
+#include "control/laws/quaternion_pd_section.hpp"
 #include "control/laws/rod_limits.hpp"
 
 namespace magsim {
@@ -26,6 +27,8 @@ struct LawContext {
   Eigen::Vector3d initial_attitude_rad;   ///< roll, pitch, yaw of B relative to O at t = 0 [rad]
   BdotParameters bdot;                    ///< variant, resolved gain and T_s
   RodSet rods;                            ///< the rods a directly commanded dipole must fit
+  const QuaternionPdSection& quaternion_pd;  ///< the quaternion law's gains and target
+  Eigen::Matrix3d inertia_kgm2;           ///< the body inertia the laws' inertia-scaled gains use [kg·m²]
 };
 
 struct ControlLawEntry {
@@ -35,7 +38,7 @@ struct ControlLawEntry {
   std::unique_ptr<ControlLaw> (*make)(const LawContext& context);
 };
 
-extern const std::array<ControlLawEntry, 2> kControlLaws;
+extern const std::array<ControlLawEntry, 3> kControlLaws;
 
 /// The registry entry named `name` (an always-on check that it exists: names come from the table).
 const ControlLawEntry& LawNamed(std::string_view name);

@@ -55,6 +55,11 @@ void ValidateModes(const ScenarioConfig& c, const schema::Checker& check) {
     if (m.exit) check.Require(OnSampleGrid(m.exit->for_s, period_s), at + ".exit.for_s", period_rule);
     if (m.max_duration_given) check.Require(OnSampleGrid(m.max_duration_s, period_s), at + ".max_duration_s", period_rule);
   }
+  check.Require(c.controller.law->role == LawRole::kPointing, "controller.law",
+                "must be a pointing law (pd or quaternion_pd); detumbling laws fly in `modes`");
+  if (c.controller.law_given && !f.modes.empty()) {
+    check.Fail("controller.law", "applies only to a run without `modes` (each mode names its own law)");
+  }
   if (f.bdot && !f.HasBdot()) check.Fail("bdot", "is used only by modes with law: bdot, and there are none");
   if (!f.bdot && f.HasBdot()) check.Fail("bdot", "a mode has law: bdot: give bdot {variant, gain}");
   if (f.bdot) {
@@ -108,6 +113,14 @@ void ResolveModel(const FieldSpec& spec, const std::string& data_dir, const std:
 bool FlightModesConfig::HasBdot() const {
   for (const ModeSpec& m : modes) {
     if (m.law->role == LawRole::kDetumble) return true;
+  }
+  return false;
+}
+
+bool ScenarioConfig::FliesLaw(std::string_view name) const {
+  if (flight.modes.empty()) return controller.law->name == name;
+  for (const ModeSpec& m : flight.modes) {
+    if (m.law->name == name) return true;
   }
   return false;
 }

@@ -16,6 +16,8 @@
 #include "control/attitude_command.hpp"
 #include "control/laws/bdot.hpp"
 #include "control/laws/controller_config.hpp"
+#include "control/laws/law_registry.hpp"
+#include "control/laws/quaternion_pd_section.hpp"
 #include "control/laws/unloading.hpp"
 #include "control/modes/mode_sequencer.hpp"
 #include "core/constants.hpp"
@@ -110,6 +112,21 @@ struct SpacecraftSection : SpacecraftConfig {
   }
 };
 
+/// Section `controller`: the paper's PD gains and the control period (controller_config.hpp), and
+/// the pointing law a run without `modes` flies (`law`, default the paper's pd; absent from the echo
+/// unless given, so the paper's configurations echo as before).
+struct ControllerSection : ControllerConfig {
+  const ControlLawEntry* law{&LawNamed("pd")};
+  bool law_given{false};
+
+  template <class V>
+  void Describe(V& v) {
+    ControllerConfig::Describe(v);
+    v(schema::Choice("law", law, kControlLaws).Given(&law_given)
+          .Doc("the pointing law of a run without modes (and of the implicit mode of `unloading` alone): pd or quaternion_pd"));
+  }
+};
+
 struct ScenarioConfig {
   std::string name;                    ///< configuration file stem (names the default output directory)
   std::string source_file;             ///< the configuration file as given
@@ -120,7 +137,8 @@ struct ScenarioConfig {
   std::uint64_t seed{0};               ///< run seed of every noise stream
   OrbitConfig orbit;
   SpacecraftSection spacecraft;
-  ControllerConfig controller;
+  ControllerSection controller;
+  QuaternionPdSection quaternion_pd;   ///< the quaternion_pd law's gains and target (used when a law is quaternion_pd)
   std::vector<AttitudeCommand> commands;
   ActuatorLimits actuators;
   AllocationConfig allocation;
@@ -163,6 +181,9 @@ struct ScenarioConfig {
       v(OptionalSection("bdot", flight.bdot).Doc("the B-dot law; required when a mode has law: bdot"));
     });
     v(OptionalSection("unloading", flight.unloading).Doc("wheel-momentum unloading in pointing modes"));
+    v.When(FliesLaw("quaternion_pd"), "controller.law or a mode with law: quaternion_pd", [&] {
+      v(Section("quaternion_pd", quaternion_pd).Doc("the large-angle quaternion-feedback law's gains and target"));
+    });
     v.Group("penalty", "", [&] {
       v(String("reference", penalty_reference).Given(&penalty_reference_given)
             .Doc("the allocation loop every other allocation loop is compared with (default igrf)"));
@@ -190,6 +211,8 @@ struct ScenarioConfig {
   bool SensorColumns() const;
   /// True when the configuration flies flight modes (`modes` or `unloading` given).
   bool FliesFlightModes() const { return !flight.modes.empty() || flight.unloading.has_value(); }
+  /// True when some loop flies the law `name`: a mode's law, or controller.law without modes.
+  bool FliesLaw(std::string_view name) const;
 };
 
 /// Loads and validates `path` with `--set` overrides applied first, then resolves the orbit and

@@ -31,21 +31,24 @@ RodSet RodsOf(const ActuatorLimits& a) {
 }
 
 // The law the loop flies: the mode switch over one law per mode when the run flies modes (or only
-// unloading: then one pd mode), else the PD law alone (the paper's loop, no switch in between).
+// unloading: then one mode of controller.law), else controller.law alone (by default the paper's PD,
+// no switch in between).
 std::unique_ptr<ControlLaw> MakeLaw(const LoopBuildContext& b, const LoopConfig& lc, const FlightModesLaw** modes) {
   const ScenarioConfig& c = b.config;
   const double period_s = c.ControlPeriod_s();
   const LawContext law_context{c.controller, period_s, ToVector(c.spacecraft.initial_attitude_rad),
                                BdotParameters{c.flight.bdot ? c.flight.bdot->variant : BdotVariant::kClassic,
                                               std::isfinite(b.bdot_gain) ? b.bdot_gain : 0.0, period_s},
-                               RodsOf(c.actuators)};
-  if (!c.FliesFlightModes()) return LawNamed("pd").make(law_context);
+                               RodsOf(c.actuators),
+                               c.quaternion_pd,
+                               b.inertia_kgm2};
+  if (!c.FliesFlightModes()) return c.controller.law->make(law_context);
   std::vector<ModeSpec> specs = c.flight.modes;
-  if (specs.empty()) {  // only `unloading`: one pd mode
-    ModeSpec pd;
-    pd.name = "pd";
-    pd.law = &LawNamed("pd");
-    specs.push_back(pd);
+  if (specs.empty()) {  // only `unloading`: one mode flying controller.law (pd by default)
+    ModeSpec pointing;
+    pointing.name = std::string(c.controller.law->name);
+    pointing.law = c.controller.law;
+    specs.push_back(pointing);
   }
   std::vector<std::unique_ptr<ControlLaw>> laws;
   for (const ModeSpec& m : specs) laws.push_back(m.law->make(law_context));
@@ -163,6 +166,8 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
   L.rods_off_when_sampling = rods->OffWhenSampling();
   L.actuators = std::move(rods);
   L.allocator = c.allocation.method->make(c.allocation, c.actuators.rod_axes);
+  if (c.allocation.limit_rods) L.fsw_rod_limits = RodsOf(c.actuators);
+  L.wheel_closes_y = c.allocation.method->uses_wheel;
   if (lc.field_from_magnetometer()) {
     L.field = OnboardField::kMagnetometer;
     L.metrics.metrics.field_source = "magnetometer";

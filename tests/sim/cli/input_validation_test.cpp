@@ -486,6 +486,34 @@ TEST(LocatedMessages, SurfaceAndAtmosphereKeysExitWith2NamingTheKey) {
                 "spacecraft.surfaces[0].area_m2 = -1: must be within (0, 100] m²", "negative area");
 }
 
+TEST(LocatedMessages, PointingLawAndAllocationKeysExitWith2NamingTheKey) {
+  const TempDir dir;
+  const std::string run = "run " + ShellQuote(kPaperConfig) + " --check ";
+  const std::string q = "--set controller.law=quaternion_pd ";
+  ExpectRefused(RunMagsim(run + "--set controller.law=bdot", dir),
+                "controller.law = bdot: must be a pointing law (pd or quaternion_pd)", "detumbling law without modes");
+  ExpectRefused(RunMagsim(run + "--set controller.law=lqr", dir), "controller.law = lqr: must be one of bdot, pd, quaternion_pd",
+                "unknown law");
+  ExpectRefused(RunMagsim(run + "--set quaternion_pd.k_1_s2=1e-4", dir),
+                "quaternion_pd: is used only with controller.law or a mode with law: quaternion_pd", "section without its law");
+  ExpectRefused(RunMagsim(run + q + "--set quaternion_pd.k_1_s2=2", dir), "quaternion_pd.k_1_s2 = 2: must be within (0, 1]",
+                "gain out of range");
+  ExpectRefused(RunMagsim(run + q + "--set quaternion_pd.K_Nm=[1,1,1]", dir),
+                "quaternion_pd.K_Nm: is used only with quaternion_pd.gains: per_axis", "gain of another form");
+  ExpectRefused(RunMagsim(run + q + "--set quaternion_pd.target=inertial", dir),
+                "quaternion_pd.inertial_attitude_deg = (empty): is required for target: inertial", "inertial without attitude");
+  ExpectRefused(RunMagsim(run + q + "--set quaternion_pd.target=inertial --set quaternion_pd.inertial_attitude_deg=[0,95,0]", dir),
+                "quaternion_pd.inertial_attitude_deg = [0, 95, 0]: pitch (the second angle) must be within ±90°", "pitch");
+  ExpectRefused(RunMagsim(run + "--set allocation.limit_rods=maybe", dir), "allocation.limit_rods = maybe: must be true or false",
+                "limit_rods word");
+  ExpectRefused(RunMagsim(run + "--set allocation.method=dump", dir),
+                "allocation.method = dump: must be one of eq24, least_squares, cross_product, perpendicular", "method word");
+  ExpectRefused(RunMagsim("run " + ShellQuote(std::string(MAGSIM_SOURCE_DIR) + "/configs/detumble_then_point.yaml") +
+                              " --check --set controller.law=quaternion_pd",
+                          dir),
+                "controller.law = quaternion_pd: applies only to a run without `modes`", "law beside modes");
+}
+
 TEST(LocatedMessages, LongValuesAreQuotedToAbout80Bytes) {
   // The helper: cut at 80 bytes on a UTF-8 boundary, the full size said, control bytes shown as '?'.
   EXPECT_EQ(QuoteForMessage("abc"), "\"abc\"");

@@ -160,8 +160,9 @@ TEST(EngineStages, RegistryNamesAreTheConfigurationWords) {
   std::vector<std::string> allocation, laws;
   for (const AllocationMethod& m : kAllocationMethods) allocation.emplace_back(m.name);
   for (const ControlLawEntry& l : kControlLaws) laws.emplace_back(l.name);
-  EXPECT_EQ(allocation, (std::vector<std::string>{"eq24", "least_squares", "cross_product"}));
-  EXPECT_EQ(laws, (std::vector<std::string>{"bdot", "pd"}));
+  EXPECT_EQ(allocation, (std::vector<std::string>{"eq24", "least_squares", "cross_product", "perpendicular"}));
+  EXPECT_EQ(laws, (std::vector<std::string>{"bdot", "pd", "quaternion_pd"}));
+  EXPECT_EQ(LawNamed("quaternion_pd").role, LawRole::kPointing);
   EXPECT_EQ(LawNamed("bdot").role, LawRole::kDetumble);
   EXPECT_EQ(LawNamed("pd").role, LawRole::kPointing);
 }
