@@ -1,7 +1,10 @@
 # Detumble, then point: the paper spacecraft (Navabi & Barati 2017, Section 4.5) leaves its
 # launcher tumbling at a few °/s; B-dot with the Avanzini–Giulietti gain brings it to rest, then the
-# paper's roll 5° / yaw −3° PD maneuver runs with wheel-momentum unloading. Every loop flies the
+# large-angle quaternion law (control/laws/quaternion_pd.hpp) turns it from wherever detumbling left
+# it to roll 5° / yaw −3° and holds it there, with slow wheel-momentum unloading. Every loop flies the
 # sequence on its own. Values the paper does not give are marked "(chosen)".
+# Measured (docs/flight_modes.md): every loop detumbles in 3930 s; the igrf (full-model) and mag loops
+# then settle within 1° at 80 246 s (14.1 orbits of 5677 s), within 2° from 30 250 s (5.3 orbits).
 
 epoch: 2016-01-01T00:00:00Z
 # (chosen) 24 h: detumbling takes about one to three orbits with 30 A·m² rods, the PD maneuver
@@ -31,24 +34,37 @@ controller:
   derivative_on: measurement
 
 commands:
-  - {time_s: 0, roll_deg: 5, pitch_deg: 0, yaw_deg: -3}   # paper: φ = 5°, ψ = −3° (used once pointing)
+  # paper: φ = 5°, ψ = −3°: the quaternion law's target is the orbital frame turned by this command
+  - {time_s: 0, roll_deg: 5, pitch_deg: 0, yaw_deg: -3}
 
 modes:
   # B-dot until |w_BI_B| has stayed below 0.3 °/s for 10 min. A detumbled body follows the field's
   # rotation at |w_BI| ≈ 2n = 0.13 °/s (docs/conventions.md), so the threshold sits above that.
   # At most 12 h of B-dot, then pointing is tried anyway.
   - {name: detumble, law: bdot, exit: {rate_below_deg_s: 0.3, for_s: 600, frame: inertial}, max_duration_s: 43200}
-  - {name: point, law: pd}
+  # The paper's small-angle PD (law: pd) never converges from the attitude detumbling leaves (a
+  # 3-2-1 error of tens of degrees): the quaternion law's error is the eigen-axis rotation, valid at
+  # any angle.
+  - {name: point, law: quaternion_pd}
+
+quaternion_pd:
+  gains: inertia_scaled          # K = k J, C = c J
+  k_1_s2: 2.0e-4                 # (chosen) ω_n = √(k/2) = 0.01 rad/s: a 630 s period, slow against the rods' authority
+  c_1_s: 0.014                   # (chosen) ζ = c/√(2k) = 0.7
+  # (chosen) off: compensating ω × (Jω + h_w ŷ) spends rod torque on the wheel's gyroscopic term
+  # (measured with it on: igrf 82 % of the time within 1° instead of 95 %, settled 138 s later).
+  gyroscopic_compensation: false
+  target: orbital                # O turned by the active command
 
 bdot:
   variant: normalized            # Avanzini & Giulietti, J. Guid. Control Dyn. 35(4), 2012
   gain: avanzini_giulietti       # k* = 2 n (1 + sin ξ_m) J_min, resolved and printed at the start
 
-# (chosen) cross_product, the issue's law. The pointing mode does not converge here with any
-# unloading (README "Flight modes": the wheel reaches its limit either way); method: pitch_offset is
-# the law that unloads when the PD holds its attitude.
+# (chosen) cross_product, slow: at k_u = 1e-3 its dumping torque k_u Δh (≈ 6e-4 N·m at 0.6 N·m·s) is as
+# large as what 30 A·m² rods make (≈ 9e-4 N·m) and the pointing never settles; at 1e-4 (a 2.8 h time
+# constant) the wheel stays within ±2 N·m·s.
 unloading:
-  gain_per_s: 1.0e-3             # (chosen) error time constant ≈ 1/k_u ≈ 17 min, slow against the PD loop
+  gain_per_s: 1.0e-4
   target_momentum_Nms: 0         # (chosen) no momentum bias
 
 actuators:
@@ -65,6 +81,10 @@ actuators:
 allocation:
   method: eq24
   singular_fraction: 1.0e-3
+  # The flight software limits the dipole to the rods' 30 A·m² itself and the wheel closes y against
+  # the limited rods. Without it, on the passes where B_y is small Eq. 24's wheel torque cancels a
+  # rod y torque the saturated rods never make, and pitch is thrown 7° off (measured at 79 400 s).
+  limit_rods: true
 
 disturbances:
   gravity_gradient: true         # (chosen) on: the unloading has momentum to remove

@@ -46,19 +46,20 @@ std::string ErrorOf(const std::string& path, const std::vector<std::string>& set
 }
 
 TEST(FlightModes, BadKeysNameTheirRule) {
-  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: bdot}, {name: b, law: pd}]"})
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: bdot}, {name: b, law: pd}]", "quaternion_pd=null"})
                 .find("modes[0].exit = (empty): every mode but the last needs exit"),
             std::string::npos)
-      << ErrorOf(kDetumble, {"modes=[{name: a, law: bdot}, {name: b, law: pd}]"});
-  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: bdot, exit: {rate_below_deg_s: 1, for_s: 0.3}}, {name: b, law: pd}]"})
+      << ErrorOf(kDetumble, {"modes=[{name: a, law: bdot}, {name: b, law: pd}]", "quaternion_pd=null"});
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: bdot, exit: {rate_below_deg_s: 1, for_s: 0.3}}, {name: b, law: pd}]", "quaternion_pd=null"})
                 .find("for_s = 0.3: must be a whole multiple of the control period"),
             std::string::npos);
-  // (bdot=null: without a bdot mode the scenario's bdot section would be the first error)
-  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: pd, max_duration_s: 10}, {name: a, law: pd}]", "bdot=null"})
+  // (bdot=null, quaternion_pd=null: without a mode of their law the scenario's sections would be the
+// first error)
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: pd, max_duration_s: 10}, {name: a, law: pd}]", "bdot=null", "quaternion_pd=null"})
                 .find("name = a: must be unique"),
             std::string::npos);
   EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: pd, max_duration_s: 10}, {name: b, law: pd, max_duration_s: 5}]",
-                                 "bdot=null"})
+                                 "bdot=null", "quaternion_pd=null"})
                 .find("the last mode never ends"),
             std::string::npos);
   EXPECT_NE(ErrorOf(kDetumble, {"bdot.variant=classic"}).find("bdot.gain = avanzini_giulietti: avanzini_giulietti is the normalized"),
@@ -88,7 +89,7 @@ TEST(FlightModes, BadKeysNameTheirRule) {
                 .find("pitch_offset needs I_x and I_z to differ"),
             std::string::npos);
   // Errors in the file itself carry its line and column.
-  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"}).find("modes[0].law = spin: must be one of bdot, pd"),
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"}).find("modes[0].law = spin: must be one of bdot, pd, quaternion_pd"),
             std::string::npos)
       << ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"});
 }
@@ -146,7 +147,8 @@ TEST(FlightModes, DetumbleExitsAtTheReplayedSampleAndTheWheelHolds) {
   // 30 A·m² rods, 2 h of time and a 0.5 °/s threshold held 60 s.
   ScenarioConfig c = LoadScenarioConfig(
       kDetumble, {"duration_s=7200", "output.log_interval_s=0.5",
-                  "modes=[{name: detumble, law: bdot, exit: {rate_below_deg_s: 0.5, for_s: 60}}, {name: point, law: pd}]"});
+                  "modes=[{name: detumble, law: bdot, exit: {rate_below_deg_s: 0.5, for_s: 60}}, {name: point, law: pd}]",
+                  "quaternion_pd=null"});
   const double threshold = 0.5 * kDegToRad;
   const long long hold_samples = 120;  // 60 s / 0.5 s
   std::vector<std::vector<LoopSample>> logs(c.loops.size());

@@ -172,5 +172,21 @@ TEST(PerpendicularAllocation, TheRodsNeverMakeTorqueAlongTheFieldAndTheWheelIsId
   EXPECT_LT(worst_perp, 1e-12);
 }
 
+// The shipped example's claim (configs/detumble_then_point.yaml, docs/flight_modes.md): after B-dot
+// the quaternion law brings the full-model loop within the 1° tolerance for good within 15 orbits.
+TEST(DetumbleThenPoint, TheFullModelLoopSettlesWithinFifteenOrbits) {
+  const ScenarioConfig c = LoadScenarioConfig(std::string(MAGSIM_SOURCE_DIR) + "/configs/detumble_then_point.yaml",
+                                              {"output.log_interval_s=0"});
+  const RunSummary s = RunClosedLoop(c);
+  const double orbit_s = 2.0 * kPi / 1.1067834463e-3;  // 500 km circular: n = √(μ/a³)
+  for (const LoopMetrics& L : s.loops) {
+    EXPECT_TRUE(std::isfinite(L.detumble_time_s)) << L.name;
+    if (L.name == "igrf") {
+      ASSERT_TRUE(std::isfinite(L.settle_time_s));
+      EXPECT_LT(L.settle_time_s, 15.0 * orbit_s);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace magsim
