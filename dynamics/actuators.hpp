@@ -29,6 +29,8 @@ struct ActuatorLimits {                // section `actuators`
   std::array<bool, 3> rod_axes{true, false, true};  ///< which body axes carry a rod (default x, z)
   double rod_resolution_Am2{0.0};             ///< command quantization step, 0 = none [A·m²]
   double rod_duty_cycle{1.0};                 ///< fraction of each control period the rods are on, (0, 1] [-]
+  bool wheel{true};                           ///< the spacecraft has the wheel on y_B [-]
+  bool wheel_given{false};
 
   template <class V>
   void Describe(V& v) {
@@ -44,10 +46,15 @@ struct ActuatorLimits {                // section `actuators`
             .Doc("the rods are on for this fraction at the start of each control period"));
     });
     v.Group("wheel", "the reaction wheel on y_B", [&] {
-      v(Number("max_torque_Nm", max_wheel_torque_Nm).Unit(units::kNewtonMetres).In(Range::PositiveOrUnlimited())
-            .Doc("wheel motor torque limit"));
-      v(Number("max_momentum_Nms", max_wheel_momentum_Nms).Unit(units::kNewtonMetreSeconds)
-            .In(Range::PositiveOrUnlimited()).Doc("wheel momentum limit"));
+      v(Bool("present", wheel).Given(&wheel_given)
+            .Doc("false: a magnetorquer-only spacecraft (needs allocation.method: perpendicular; the wheel's log "
+                 "columns are nan and its summary values empty/null)"));
+      v.When(wheel, "actuators.wheel.present: true", [&] {
+        v(Number("max_torque_Nm", max_wheel_torque_Nm).Unit(units::kNewtonMetres).In(Range::PositiveOrUnlimited())
+              .Doc("wheel motor torque limit"));
+        v(Number("max_momentum_Nms", max_wheel_momentum_Nms).Unit(units::kNewtonMetreSeconds)
+              .In(Range::PositiveOrUnlimited()).Doc("wheel momentum limit"));
+      });
     });
   }
 };

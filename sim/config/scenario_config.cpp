@@ -201,6 +201,14 @@ void ScenarioConfig::Validate(const schema::Checker& check) const {
   check.Require(!disturbances.solar_radiation || spacecraft.surface.HasFacets(), "disturbances.solar_radiation", no_surface);
   check.Require(log_interval_s == 0.0 || StepsPerLogSample() > 0, "output.log_interval_s",
                 "must be 0 (no logs) or a positive whole multiple of step_s");
+  if (!actuators.wheel) {  // a magnetorquer-only spacecraft: nothing may command the wheel
+    check.Require(!allocation.method->uses_wheel, "allocation.method",
+                  "a spacecraft without a wheel (actuators.wheel.present: false) needs perpendicular: the other methods "
+                  "close the y torque with the wheel");
+    check.Require(!flight.unloading, "unloading", "there is no wheel to unload (actuators.wheel.present: false)");
+    check.Require(spacecraft.initial_wheel_momentum_Nms == 0.0, "spacecraft.initial_wheel_momentum_Nms",
+                  "must be 0 without a wheel (actuators.wheel.present: false)");
+  }
   ValidateModes(*this, check);
   ValidateDetermination(*this, check);
 }

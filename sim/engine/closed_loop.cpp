@@ -26,7 +26,8 @@ Eigen::Matrix3d InertiaOf(const ScenarioConfig& c) {
 }
 
 LoopExtraColumns ExtraColumns(const ScenarioConfig& c) {
-  return {c.sensors.sun_sensor.has_value(), c.sensors.attitude.DeterminesFromVectors(), c.disturbances.SurfaceForces()};
+  return {c.sensors.sun_sensor.has_value(), c.sensors.attitude.DeterminesFromVectors(), c.disturbances.SurfaceForces(),
+          !c.actuators.wheel};
 }
 
 std::vector<std::string> ModeNames(const ScenarioConfig& c) {

@@ -18,6 +18,7 @@ LoopColumns DeclareLoopColumns(LogLayout& layout, bool sensor_columns, std::vect
   c.m_z = layout.Add("m_z_Am2");
   c.tau_wheel = layout.Add("tau_wheel_Nm");
   c.h_wheel = layout.Add("h_wheel_Nms");
+  c.wheel = !extra.no_wheel;
   c.B_used = layout.AddXyz("Bmodel", "_nT", kNanoteslaPerTesla);
   c.B_true = layout.AddXyz("Btrue", "_nT", kNanoteslaPerTesla);
   c.sensors = sensor_columns;

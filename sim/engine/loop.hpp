@@ -11,6 +11,7 @@
 /// hardware and the plant run: actuate (dynamics/actuator_stage.hpp, against the TRUE field),
 /// disturb (dynamics/disturbances/), integrate (dynamics/rigid_body_batch.hpp, all loops together)
 /// and record (metrics from the truth, sim/engine/loop_metrics.hpp; log rows, log_layout.hpp).
+#include <limits>
 #include <memory>
 #include <span>
 #include <optional>
@@ -41,6 +42,9 @@ enum class OnboardField {
   kMagnetometer,  ///< the magnetometer reading
 };
 
+/// What a log cell holds when the quantity does not exist (written as nan, docs/outputs.md).
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
 /// The slots of the columns every loop log has, declared once per run (DeclareLoopColumns).
 struct LoopColumns {
   std::size_t time, attitude, rate, T_c, T_applied, m_x, m_z, tau_wheel, h_wheel, B_used, B_true;
@@ -55,6 +59,7 @@ struct LoopColumns {
   bool disturbances{false};
   std::size_t T_sources{0};
   std::size_t q_IB{0}, w_BO{0};  ///< the attitude quaternion (scalar first) and the rate relative to O
+  bool wheel{true};     ///< false: no wheel, tau_wheel_Nm and h_wheel_Nms hold nan (no value)
   bool mode{false};     ///< the run flies flight modes: the last column is the mode's name
   std::size_t mode_index{0};
 };
@@ -64,6 +69,7 @@ struct LoopExtraColumns {
   bool sun{false};         ///< sun_x_B … illuminated_fraction
   bool estimation{false};  ///< the determination error, its 3σ bounds and NEES
   bool disturbances{false};  ///< a surface-force disturbance: T_<source>_* of every registry source
+  bool no_wheel{false};    ///< a magnetorquer-only spacecraft: the wheel's two columns stay, holding nan
 };
 
 /// Declares the loop-log columns in `layout` (the paper configuration's 23, then the 8 sensor
@@ -154,8 +160,10 @@ struct Loop {
     put3(columns.T_applied, out ? out->tau_B_Nm : Eigen::Vector3d::Zero());
     row[columns.m_x] = out ? out->m_B_Am2.x() : 0.0;
     row[columns.m_z] = out ? out->m_B_Am2.z() : 0.0;
-    row[columns.tau_wheel] = out ? out->tau_wheel_Nm : 0.0;
-    row[columns.h_wheel] = body.wheel_momentum_Nms;
+    // Without a wheel its columns keep their place (a log's first columns identify it) but say
+    // "no value", as the ideal loop's field columns do.
+    row[columns.tau_wheel] = !columns.wheel ? kNoValue : out ? out->tau_wheel_Nm : 0.0;
+    row[columns.h_wheel] = columns.wheel ? body.wheel_momentum_Nms : kNoValue;
     put3(columns.B_used, measurement.B_used_B_T);
     put3(columns.B_true, B_true_B_T);
     if (columns.sensors) {

@@ -162,6 +162,7 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
     L.metrics.metrics.field_source = "";
     return L;
   }
+  L.metrics.metrics.has_wheel = c.actuators.wheel;
   auto rods = std::make_unique<RodWheelActuators>(c.actuators, control_ratio, c.step_s);
   L.rods_off_when_sampling = rods->OffWhenSampling();
   L.actuators = std::move(rods);

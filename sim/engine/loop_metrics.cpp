@@ -53,6 +53,11 @@ void MetricsRecorder::Finish(double h_w, double end_time_s, double dt, bool aliv
     M.final_error_rad = {nan, nan, nan};
     M.final_wheel_momentum_Nms = nan;
   }
+  if (!M.has_wheel) {  // a magnetorquer-only spacecraft: no wheel value exists
+    const double nan = std::nan("");
+    M.wheel_effort_Nms = M.final_wheel_momentum_Nms = M.peak_wheel_momentum_Nms = M.wheel_saturated_time_s = nan;
+    for (ModeEffort& e : M.mode_efforts) e.wheel_effort_Nms = nan;
+  }
   for (DisturbanceTorqueStats& d : M.disturbance_torques) {
     d.rms_Nm = d.time_s > 0.0 ? std::sqrt(d.integral_T2_N2m2s / d.time_s) : 0.0;
     d.max_Nm = std::sqrt(d.max_T2_N2m2);

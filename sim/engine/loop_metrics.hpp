@@ -65,6 +65,7 @@ struct LoopMetrics {
   long long rod_saturated_steps{0};
   long long wheel_saturated_steps{0};
   long long near_singular_steps{0};
+  bool has_wheel{true};                  ///< false: the wheel values above and below are NaN / not written
   double settling_time_s{0.0};           ///< after it, max|error| ≤ settling band; NaN if never settled
   bool converged{false};                 ///< settled: settle_time_s is finite
   double stopped_at_s{std::nan("")};     ///< when a stopped loop stopped [s]; NaN if it ran to the end

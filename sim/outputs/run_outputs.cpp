@@ -300,7 +300,11 @@ void WriteSummaryJson(const ScenarioConfig& c, const RunSummary& s, std::ostream
     j.Number("max_dipole_Am2", L.max_dipole_Am2);
     j.Number("final_wheel_momentum_Nms", L.final_wheel_momentum_Nms);
     j.Integer("rod_saturated_steps", L.rod_saturated_steps);
-    j.Integer("wheel_saturated_steps", L.wheel_saturated_steps);
+    if (L.has_wheel) {
+      j.Integer("wheel_saturated_steps", L.wheel_saturated_steps);
+    } else {
+      j.Number("wheel_saturated_steps", std::nan(""));  // null: there is no wheel
+    }
     j.Integer("near_singular_steps", L.near_singular_steps);
     if (!L.disturbance_torques.empty()) {  // a run with a surface-force disturbance
       j.BeginArray("disturbance_torques");
@@ -394,7 +398,9 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
     for (double v : Vec(L.effort_commanded_Nms)) row.emplace_back(v);
     for (double v : Vec(L.effort_applied_Nms)) row.emplace_back(v);
     for (double v : {L.dipole_effort_Am2s, L.dipole_energy_A2m4s, L.wheel_effort_Nms, L.max_dipole_Am2}) row.emplace_back(v);
-    for (long long n : {L.rod_saturated_steps, L.wheel_saturated_steps, L.near_singular_steps}) row.emplace_back(n);
+    row.emplace_back(L.rod_saturated_steps);
+    row.push_back(L.has_wheel ? CsvCell(L.wheel_saturated_steps) : CsvCell::Empty());  // empty: no wheel
+    row.emplace_back(L.near_singular_steps);
     for (double v : SettleValues(L)) row.emplace_back(v);
     for (const ModeEffort& e : L.mode_efforts) {
       for (double v : ModeEffortValues(e)) row.emplace_back(v);

@@ -38,7 +38,7 @@ inline LoopSample DecodeRow(const magsim::LoopColumns& c, magsim::LogRow r) {
   s.w_BI_B_rad_s = v3(c.rate);
   s.T_commanded_B_Nm = v3(c.T_c);
   s.T_applied_B_Nm = v3(c.T_applied);
-  s.tau_wheel_Nm = r[c.tau_wheel];
+  s.tau_wheel_Nm = r[c.tau_wheel];          // nan without a wheel
   s.wheel_momentum_Nms = r[c.h_wheel];
   s.B_model_B_T = v3(c.B_used);
   s.B_true_B_T = v3(c.B_true);

@@ -514,6 +514,23 @@ TEST(LocatedMessages, PointingLawAndAllocationKeysExitWith2NamingTheKey) {
                 "controller.law = quaternion_pd: applies only to a run without `modes`", "law beside modes");
 }
 
+TEST(LocatedMessages, MagnetorquerOnlyKeysExitWith2NamingTheKey) {
+  const TempDir dir;
+  const std::string run =
+      "run " + ShellQuote(std::string(MAGSIM_SOURCE_DIR) + "/configs/cubesat_magnetic_only.yaml") + " --check ";
+  ExpectRefused(RunMagsim(run + "--set allocation.method=eq24", dir),
+                "allocation.method = eq24: a spacecraft without a wheel (actuators.wheel.present: false) needs perpendicular",
+                "wheel-closing allocation without a wheel");
+  ExpectRefused(RunMagsim(run + "--set actuators.wheel.max_torque_Nm=1", dir),
+                "actuators.wheel.max_torque_Nm: is used only with actuators.wheel.present: true", "limit of an absent wheel");
+  ExpectRefused(RunMagsim(run + "--set spacecraft.initial_wheel_momentum_Nms=0.1", dir),
+                "spacecraft.initial_wheel_momentum_Nms = 0.1: must be 0 without a wheel", "momentum of an absent wheel");
+  ExpectRefused(RunMagsim(run + "--set unloading.gain_per_s=1e-3", dir),
+                "there is no wheel to unload (actuators.wheel.present: false)", "unloading without a wheel");
+  ExpectRefused(RunMagsim(run + "--set actuators.wheel.present=maybe", dir),
+                "actuators.wheel.present = maybe: must be true or false", "present word");
+}
+
 TEST(LocatedMessages, LongValuesAreQuotedToAbout80Bytes) {
   // The helper: cut at 80 bytes on a UTF-8 boundary, the full size said, control bytes shown as '?'.
   EXPECT_EQ(QuoteForMessage("abc"), "\"abc\"");

@@ -188,5 +188,32 @@ TEST(DetumbleThenPoint, TheFullModelLoopSettlesWithinFifteenOrbits) {
   }
 }
 
+// A magnetorquer-only spacecraft (configs/cubesat_magnetic_only.yaml): the log and the summary never
+// claim a wheel (nan cells, NaN metrics: the documented "no value"), the plant's wheel never moves,
+// and after B-dot the rods alone bring the nadir axis (z_B) onto nadir. Truth: the invariant that
+// nothing commands an absent wheel, and the documented accuracy claim (docs/control_laws.md).
+TEST(MagnetorquerOnly, NoWheelValueIsWrittenAndTheNadirAxisIsHeldAfterDetumbling) {
+  const ScenarioConfig c = LoadScenarioConfig(std::string(MAGSIM_SOURCE_DIR) + "/configs/cubesat_magnetic_only.yaml",
+                                              {"loops=[{name: igrf, actuation: allocation, model: {model: IGRF13, kind: reference}}]"});
+  std::vector<LoopSample> log;
+  const RunSummary s = RunClosedLoop(c, magsim_test::Decoding(c, [&](std::size_t, const LoopSample& x) { log.push_back(x); }));
+  ASSERT_EQ(s.loops.size(), 1u);
+  const LoopMetrics& L = s.loops[0];
+  EXPECT_FALSE(L.has_wheel);
+  EXPECT_TRUE(std::isnan(L.wheel_effort_Nms) && std::isnan(L.final_wheel_momentum_Nms) &&
+              std::isnan(L.peak_wheel_momentum_Nms) && std::isnan(L.wheel_saturated_time_s));
+  EXPECT_TRUE(std::isfinite(L.detumble_time_s));
+  double worst_nadir_deg = 0.0;
+  for (const LoopSample& x : log) {
+    ASSERT_TRUE(std::isnan(x.tau_wheel_Nm) && std::isnan(x.wheel_momentum_Nms)) << x.time_s;
+    if (x.time_s < 64800.0) continue;  // the last 6 h
+    const double cos_nadir = std::cos(x.attitude_rad[0]) * std::cos(x.attitude_rad[1]);  // z_B · z_O
+    worst_nadir_deg = std::max(worst_nadir_deg, std::acos(std::min(1.0, cos_nadir)) * kRadToDeg);
+  }
+  // Measured 0.0037°: with gravity gradient the only disturbance the nadir axis settles (see the
+  // config's note on a residual dipole).
+  EXPECT_LT(worst_nadir_deg, 0.01);
+}
+
 }  // namespace
 }  // namespace magsim
