@@ -4,7 +4,8 @@
 # it to roll 5° / yaw −3° and holds it there, with slow wheel-momentum unloading. Every loop flies the
 # sequence on its own. Values the paper does not give are marked "(chosen)".
 # Measured (docs/flight_modes.md): every loop detumbles in 3930 s; the igrf (full-model) and mag loops
-# then settle within 1° at 80 246 s (14.1 orbits of 5677 s), within 2° from 30 250 s (5.3 orbits).
+# then settle within 1° at 80 338.5 s (14.2 orbits of 5677 s; within 2° from 30 800 s, 5.4 orbits) and
+# are within 1° for 98 % of the run.
 
 epoch: 2016-01-01T00:00:00Z
 # (chosen) 24 h: detumbling takes about one to three orbits with 30 A·m² rods, the PD maneuver
@@ -52,7 +53,7 @@ quaternion_pd:
   k_1_s2: 2.0e-4                 # (chosen) ω_n = √(k/2) = 0.01 rad/s: a 630 s period, slow against the rods' authority
   c_1_s: 0.014                   # (chosen) ζ = c/√(2k) = 0.7
   # (chosen) off: compensating ω × (Jω + h_w ŷ) spends rod torque on the wheel's gyroscopic term
-  # (measured with it on: igrf 82 % of the time within 1° instead of 95 %, settled 138 s later).
+  # (measured with it on: igrf 96 % of the time within 1° instead of 98 %, settled 36 s earlier).
   gyroscopic_compensation: false
   target: orbital                # O turned by the active command
 
@@ -62,7 +63,7 @@ bdot:
 
 # (chosen) cross_product, slow: at k_u = 1e-3 its dumping torque k_u Δh (≈ 6e-4 N·m at 0.6 N·m·s) is as
 # large as what 30 A·m² rods make (≈ 9e-4 N·m) and the pointing never settles; at 1e-4 (a 2.8 h time
-# constant) the wheel stays within ±2 N·m·s.
+# constant) the igrf loop's wheel stays within ±2 N·m·s.
 unloading:
   gain_per_s: 1.0e-4
   target_momentum_Nms: 0         # (chosen) no momentum bias

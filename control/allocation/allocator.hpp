@@ -66,15 +66,27 @@ inline std::unique_ptr<Allocator> MakeAllocator(const AllocationConfig& config, 
 
 /// The stage: allocates law.T_c_B_Nm and adds law.m_direct_B_Am2 when the law has a direct dipole;
 /// a direct dipole with T_c = 0 (B-dot) is commanded as it is, with zero wheel torque.
-/// With `rod_limits` (allocation.limit_rods) and a torque demand, the summed dipole is limited as the
-/// hardware will limit it (rod_limits.hpp LimitKeepingDirection: drop, then scale keeping the
-/// direction), and a method that uses the wheel (wheel_closes_y) recomputes its torque from the
-/// limited dipole: τ_w = T_c,y − (m_lim × B)_y, the y-row of m × B + τ_w ŷ = T_c. Why: when B_y is
-/// small, Eq. 24 asks for dipoles far beyond the limits together with a wheel torque that cancels their
-/// large y torque; the hardware then scales the rods down, the cancellation fails and the whole
-/// excess lands on pitch. Limiting first keeps the y torque exact (x and z are then what the limited
-/// rods make).
-AllocationResult AllocateLawOutput(const Allocator& allocator, const LawOutput& law, const Eigen::Vector3d& B_used_B_T,
-                                   const RodSet* rod_limits = nullptr, bool wheel_closes_y = true);
+AllocationResult AllocateLawOutput(const Allocator& allocator, const LawOutput& law, const Eigen::Vector3d& B_used_B_T);
+
+/// allocation.limit_rods: the flight software limits the dipole of `inner` as the hardware will
+/// (rod_limits.hpp LimitKeepingDirection: drop, then scale keeping the direction), and when the
+/// method uses the wheel (wheel_closes_y) recomputes the wheel torque from the limited dipole,
+/// τ_w = T_c,y − (m_lim × B)_y, the y-row of m × B + τ_w ŷ = T_c. Why: when B_y is small, Eq. 24 asks
+/// for dipoles far beyond the limits together with a wheel torque that cancels their large y torque;
+/// the hardware then scales the rods down, the cancellation fails and the whole excess lands on
+/// pitch. Limiting first keeps the y torque exact (x and z are what the limited rods make). A law's
+/// direct dipole (unloading) is added after this, as with every method, and the hardware limits the
+/// sum. A wrapper around the method, so that the loop's stage is the same call with or without it.
+class RodLimitingAllocator final : public Allocator {
+ public:
+  RodLimitingAllocator(std::unique_ptr<Allocator> inner, const RodSet& rods, bool wheel_closes_y)
+      : inner_(std::move(inner)), rods_(rods), wheel_closes_y_(wheel_closes_y) {}
+  AllocationResult Allocate(const Eigen::Vector3d& T_c_B_Nm, const Eigen::Vector3d& B_used_B_T) const override;
+
+ private:
+  std::unique_ptr<Allocator> inner_;
+  RodSet rods_;
+  bool wheel_closes_y_;
+};
 
 }  // namespace magsim

@@ -27,10 +27,10 @@ QuaternionAttitudeLaw::QuaternionAttitudeLaw(const QuaternionPdSection& s, const
 
 LawOutput QuaternionAttitudeLaw::Sample(const Measurement& m, const Eigen::Vector3d& command_rad, double /*time_s*/) {
   QuaternionPdInput in;
-  in.q_IB = Eigen::Quaterniond(Eigen::Matrix3d(m.R_BI_est.transpose())).normalized();
   in.w_BI_B_rad_s = m.w_BI_B_rad_s;
   in.wheel_momentum_Nms = m.wheel_momentum_Nms;
   if (target_ == PointingTarget::kInertial) {
+    in.q_IB = Eigen::Quaterniond(Eigen::Matrix3d(m.R_BI_est.transpose()));
     in.reference = inertial_->At();
   } else {
     // A new command (or the unloading's pitch offset) rebuilds the offset. The commands' ranges are
@@ -42,14 +42,18 @@ LawOutput QuaternionAttitudeLaw::Sample(const Measurement& m, const Eigen::Vecto
       c.pitch_rad = std::clamp(command_rad.y(), -0.5 * kPi, 0.5 * kPi);
       c.yaw_rad = std::remainder(command_rad.z(), 2.0 * kPi);
       orbital_.emplace(c);
+      R_RO_ = orbital_->q_OR().conjugate().toRotationMatrix();
       orbital_command_rad_ = command_rad;
     }
+    // The law reads only the relative attitude q_RB = q_IR⁻¹ q_IB and body-axis rates, so it is
+    // evaluated with O standing in for I: q_OR⁻¹ q_OB is the same q_RB (q_IR = q_IO q_OR), and with
+    // w_OI_O = R_BOᵀ (w_BI_B − w_BO_B) the reference rate R_RO w_OI_O gives ω_e = w_BO_B exactly. One
+    // matrix-to-quaternion conversion per sample instead of three.
     const Eigen::Vector3d& a = m.attitude_est_rad;
     const Eigen::Matrix3d R_BO = R_BO_Nonlinear(EulerAngles321{a.x(), a.y(), a.z()});
-    OrbitalFrame frame;
-    frame.R_OI = R_BO.transpose() * m.R_BI_est;
-    frame.w_OI_O_rad_s = R_BO.transpose() * (m.w_BI_B_rad_s - m.w_BO_B_rad_s);
-    in.reference = orbital_->At(frame);
+    in.q_IB = Eigen::Quaterniond(Eigen::Matrix3d(R_BO.transpose()));  // q_OB
+    in.reference.q_IR = orbital_->q_OR();
+    in.reference.w_RI_R_rad_s = R_RO_ * (R_BO.transpose() * (m.w_BI_B_rad_s - m.w_BO_B_rad_s));
   }
   last_ = law_.Evaluate(in);
   LawOutput out;

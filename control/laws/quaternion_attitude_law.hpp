@@ -6,10 +6,10 @@
 ///   orbital   R = O turned by the active command (3-2-1 angles of R relative to O): q_IR = q_IO ⊗ q_OR,
 ///             w_RI_R = R_RO w_OI_O; a zero command is nadir pointing;
 ///   inertial  q_IR fixed, w_RI_R = 0.
-/// The orbital frame is what the flight software already holds: the estimate carries both R_BI_est
-/// and the 3-2-1 angles of B relative to O, so R_OI = R_BO(angles)ᵀ R_BI_est, and the estimated rate
-/// relative to O gives w_OI_O = R_BO(angles)ᵀ (w_BI_B − w_BO_B) (sensors/measurement.hpp; the
-/// estimators compute both from the orbit, which the flight software is assumed to know).
+/// The orbital frame is what the flight software already holds: the estimate carries the 3-2-1
+/// angles of B relative to O (so q_OB), and the estimated rate relative to O gives
+/// w_OI_O = R_BO(angles)ᵀ (w_BI_B − w_BO_B) (sensors/measurement.hpp; the estimators compute both
+/// from the orbit, which the flight software is assumed to know).
 /// Stateless: Restart does nothing. Never throws after construction; finite for finite inputs.
 #include <optional>
 
@@ -37,6 +37,7 @@ class QuaternionAttitudeLaw final : public ControlLaw {
   PointingTarget target_;
   std::optional<InertialTarget> inertial_;
   std::optional<OrbitalTarget> orbital_;      ///< built for the command it was last asked for
+  Eigen::Matrix3d R_RO_{Eigen::Matrix3d::Identity()};  ///< its offset, O → R [-]
   Eigen::Vector3d orbital_command_rad_{Eigen::Vector3d::Constant(std::nan(""))};
   QuaternionPdOutput last_;
 };

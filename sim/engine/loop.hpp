@@ -88,8 +88,6 @@ struct Loop {
   std::unique_ptr<ControlLaw> law;
   const FlightModesLaw* modes{nullptr};          ///< the law when the loop flies `modes` (mode column, history)
   std::unique_ptr<Allocator> allocator;
-  std::optional<RodSet> fsw_rod_limits;          ///< allocation.limit_rods: the flight software limits the dipole
-  bool wheel_closes_y{true};                     ///< the method commands the wheel (allocator.hpp)
   std::unique_ptr<ActuatorStage> actuators;
   bool rods_off_when_sampling{false};            ///< duty < 1: the magnetometer sees no rod field
   MetricsRecorder metrics{0.0, 0.0};
@@ -117,8 +115,7 @@ struct Loop {
       measurement.B_used_B_T = measurement.R_BI_est * *B_model_I;
     }
     law_output = law->Sample(measurement, command_rad, t_s);
-    allocation = AllocateLawOutput(*allocator, law_output, measurement.B_used_B_T,
-                                   fsw_rod_limits ? &*fsw_rod_limits : nullptr, wheel_closes_y);
+    allocation = AllocateLawOutput(*allocator, law_output, measurement.B_used_B_T);
   }
 
   /// The held commands through the hardware, against the TRUE field, this step.

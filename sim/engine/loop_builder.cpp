@@ -167,8 +167,10 @@ Loop MakeLoop(const LoopBuildContext& b, std::size_t index) {
   L.rods_off_when_sampling = rods->OffWhenSampling();
   L.actuators = std::move(rods);
   L.allocator = c.allocation.method->make(c.allocation, c.actuators.rod_axes);
-  if (c.allocation.limit_rods) L.fsw_rod_limits = RodsOf(c.actuators);
-  L.wheel_closes_y = c.allocation.method->uses_wheel;
+  if (c.allocation.limit_rods) {
+    L.allocator = std::make_unique<RodLimitingAllocator>(std::move(L.allocator), RodsOf(c.actuators),
+                                                         c.allocation.method->uses_wheel);
+  }
   if (lc.field_from_magnetometer()) {
     L.field = OnboardField::kMagnetometer;
     L.metrics.metrics.field_source = "magnetometer";
