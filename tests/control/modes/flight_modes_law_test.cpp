@@ -33,9 +33,13 @@ Measurement Sample(double rate_rad_s, const Eigen::Vector3d& b_T, const Eigen::V
 }
 
 TEST(FlightModesLaw, BdotAsksNoTorqueThenPdRestartsAtTheSwitch) {
-  ModeSpec detumble{"detumble", &LawNamed("bdot")};
+  ModeSpec detumble;
+  detumble.name = "detumble";
+  detumble.law = &LawNamed("bdot");
   detumble.exit = RateExit{1.0 * kDegToRad, 0.0, RateFrame::kInertial};
-  ModeSpec point{"point", &LawNamed("pd")};
+  ModeSpec point;
+  point.name = "point";
+  point.law = &LawNamed("pd");
   RodSet rods;
   rods.max_dipole_Am2 = Eigen::Vector3d::Constant(30.0);
   const BdotParameters bdot{BdotVariant::kClassic, 1e4, kPeriod};
