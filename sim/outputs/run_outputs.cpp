@@ -8,6 +8,7 @@
 
 #include "core/constants.hpp"
 #include "sim/config/json_echo.hpp"
+#include "dynamics/disturbances/disturbance.hpp"
 #include "sim/io/csv.hpp"
 #include "sim/io/json_writer.hpp"
 #include "sim/io/version.hpp"
@@ -26,6 +27,14 @@ std::vector<double> Degrees(const std::array<double, 3>& rad) {
   return {rad[0] * kRadToDeg, rad[1] * kRadToDeg, rad[2] * kRadToDeg};
 }
 std::vector<double> Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// The log-column stem of a disturbance source (kDisturbances: "gravity_gradient" → "gg").
+std::string DisturbanceColumn(const std::string& source) {
+  for (const DisturbanceEntry& d : kDisturbances) {
+    if (d.name == source) return std::string(d.column);
+  }
+  return source;  // unreachable: the statistics are made from the registry's entries
+}
 
 }  // namespace
 
@@ -386,6 +395,14 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
     out << ",determination_rms_deg,determination_max_deg,sunlit_rms_deg,sunlit_max_deg,eclipse_rms_deg,"
            "eclipse_max_deg,rate_error_rms_deg_s,nees_in_band_fraction";
   }
+  // The per-source disturbance statistics only when a surface force is on (summary.json's
+  // disturbance_torques, named like the log columns: T_gg_rms_Nm, T_gg_max_Nm, …).
+  const std::vector<DisturbanceTorqueStats> no_sources;
+  const std::vector<DisturbanceTorqueStats>& sources = s.loops.empty() ? no_sources : s.loops.front().disturbance_torques;
+  for (const DisturbanceTorqueStats& d : sources) {
+    const std::string prefix = "T_" + DisturbanceColumn(d.source);
+    out << ',' << prefix << "_rms_Nm," << prefix << "_max_Nm";
+  }
   out << "\n";
   for (const LoopMetrics& L : s.loops) {
     std::vector<CsvCell> row = {L.name, L.status, L.converged ? "true" : "false"};
@@ -406,6 +423,15 @@ void WriteSummaryCsv(const RunSummary& s, std::ostream& out) {
         row.emplace_back(v * kRadToDeg);  // empty when NaN (no sample in that set)
       }
       row.emplace_back(e.NeesInBandFraction());
+    }
+    for (const DisturbanceTorqueStats& d : L.disturbance_torques) {
+      if (d.on) {
+        row.emplace_back(d.rms_Nm);
+        row.emplace_back(d.max_Nm);
+      } else {  // a source the configuration leaves off has no statistics: blank, not 0
+        row.push_back(CsvCell::Empty());
+        row.push_back(CsvCell::Empty());
+      }
     }
     out << CsvLine(row);
   }

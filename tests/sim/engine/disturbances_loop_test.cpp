@@ -8,6 +8,7 @@
 // definition, RMS = sqrt(mean of |T|² over the steps flown) recomputed from the lossless log).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -107,6 +108,81 @@ TEST(DisturbancesLoop, SummaryStatisticsAreTheRmsAndMaxOfTheLoggedTorques) {
   EXPECT_NE(json.str().find("\"source\": \"aerodynamic\""), std::string::npos) << json.str().substr(0, 3000);
 }
 
+// The comma-separated cells of one CSV line (the summary's cells hold no commas: names and numbers).
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// Every `"key": value` of a JSON text in document order, the value's text up to the next ',' or
+// '}' (the numbers and booleans of the disturbance_torques objects).
+std::vector<std::string> JsonValuesOf(const std::string& json, const std::string& key) {
+  std::vector<std::string> values;
+  const std::string quoted = "\"" + key + "\": ";
+  for (std::size_t at = json.find(quoted); at != std::string::npos; at = json.find(quoted, at + 1)) {
+    const std::size_t begin = at + quoted.size();
+    values.push_back(json.substr(begin, json.find_first_of(",}\n", begin) - begin));
+  }
+  return values;
+}
+
+// summary.csv carries summary.json's per-source statistics. Truth: the JSON text the same summary
+// writes (an independent writer of the same numbers: both print the shortest round-trip text, so
+// the cells must equal the JSON values character for character); a source that is off is blank.
+TEST(DisturbancesLoop, SummaryCsvHasTheJsonStatisticsOfEverySource) {
+  const ScenarioConfig c = LoadScenarioConfig(kConfigs + "cubesat_3u_disturbances.yaml",
+                                              {"duration_s=60", "output.log_interval_s=0",
+                                               "disturbances.residual_dipole_Am2=[0, 0, 0]"});  // one source off
+  const RunSummary summary = RunClosedLoop(c);
+  std::ostringstream json, csv;
+  WriteSummaryJson(c, summary, json);
+  WriteSummaryCsv(summary, csv);
+  const std::vector<std::string> on = JsonValuesOf(json.str(), "on");
+  const std::vector<std::string> rms = JsonValuesOf(json.str(), "rms_Nm");
+  const std::vector<std::string> max = JsonValuesOf(json.str(), "max_Nm");
+  ASSERT_EQ(rms.size(), summary.loops.size() * kDisturbances.size());
+  ASSERT_EQ(on.size(), rms.size());
+  ASSERT_EQ(max.size(), rms.size());
+
+  std::istringstream lines(csv.str());
+  std::string line;
+  ASSERT_TRUE(std::getline(lines, line));
+  const std::vector<std::string> header = SplitCsv(line);
+  std::size_t loop = 0;
+  int compared = 0, blank = 0;
+  while (std::getline(lines, line)) {
+    const std::vector<std::string> row = SplitCsv(line);
+    ASSERT_EQ(row.size(), header.size()) << line;
+    for (std::size_t i = 0; i < kDisturbances.size(); ++i) {
+      const std::string stem = "T_" + std::string(kDisturbances[i].column);
+      const auto column = [&](const std::string& name) {
+        const auto it = std::find(header.begin(), header.end(), name);
+        EXPECT_NE(it, header.end()) << name;
+        return static_cast<std::size_t>(it - header.begin());
+      };
+      const std::size_t j = loop * kDisturbances.size() + i;
+      if (on[j] == "true") {
+        EXPECT_EQ(row[column(stem + "_rms_Nm")], rms[j]) << stem;
+        EXPECT_EQ(row[column(stem + "_max_Nm")], max[j]) << stem;
+        EXPECT_GT(std::stod(row[column(stem + "_rms_Nm")]), 0.0) << stem;
+        ++compared;
+      } else {
+        EXPECT_EQ(row[column(stem + "_rms_Nm")], "") << stem;
+        EXPECT_EQ(row[column(stem + "_max_Nm")], "") << stem;
+        ++blank;
+      }
+    }
+    ++loop;
+  }
+  EXPECT_EQ(loop, summary.loops.size());
+  EXPECT_EQ(compared, 3 * static_cast<int>(loop));  // gravity gradient, drag, SRP
+  EXPECT_EQ(blank, static_cast<int>(loop));         // the residual dipole
+}
+
 TEST(DisturbancesLoop, WithoutASurfaceForceTheLogsAndSummaryKeepTheirLayout) {
   for (const char* name : {"paper_maneuver.yaml", "wheel_unloading.yaml"}) {
     const ScenarioConfig c = LoadScenarioConfig(kConfigs + name, {"duration_s=20"});
@@ -116,6 +192,9 @@ TEST(DisturbancesLoop, WithoutASurfaceForceTheLogsAndSummaryKeepTheirLayout) {
     std::ostringstream json;
     WriteSummaryJson(c, s, json);
     EXPECT_EQ(json.str().find("disturbance_torques"), std::string::npos) << name;
+    std::ostringstream csv;
+    WriteSummaryCsv(s, csv);
+    EXPECT_EQ(csv.str().find("_rms_Nm"), std::string::npos) << name;
   }
 }
 
