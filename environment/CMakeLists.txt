@@ -6,6 +6,7 @@
 add_library(magsim_environment
   field_source.cpp
   sun.cpp
+  sun_track.cpp
   shadow.cpp
   geodetic_height.cpp
   atmosphere.cpp

@@ -35,6 +35,28 @@ double IlluminatedFractionCylindrical(const Eigen::Vector3d& r_sat_I_m, const Ei
 }
 
 double IlluminatedFractionConical(const Eigen::Vector3d& r_sat_I_m, const Eigen::Vector3d& r_Sun_I_m) {
+  // The satellite's place against the Sun line: `along` towards the Sun, rho off the line [m].
+  const double d_m = r_Sun_I_m.norm();
+  const double along_m = r_sat_I_m.dot(r_Sun_I_m) / d_m;
+  const double r2_m2 = r_sat_I_m.squaredNorm();
+  const double rho_m = std::sqrt(std::max(0.0, r2_m2 - along_m * along_m));
+  const double s_p = (kSunRadius_m + kEarthRadius_m) / d_m;  // sin of the penumbra cone's half-angle
+  if (s_p < 0.01) {
+    // 1e-6 rad of the satellite's distance (and 1 m): far above the rounding of the discs' angles.
+    const double margin_m = 1.0 + 1e-6 * std::sqrt(r2_m2);
+    // The penumbra cone's radius R⊕ / cos f − along tan f, bounded above with 1/cos f ≤ 1 + s²,
+    // s ≤ tan f ≤ s (1 + s²) (s = sin f ≤ 0.01).
+    const double penumbra_radius_m =
+        kEarthRadius_m * (1.0 + s_p * s_p) - along_m * (along_m >= 0.0 ? s_p : s_p * (1.0 + s_p * s_p));
+    if (rho_m > penumbra_radius_m + margin_m) return 1.0;
+    // Behind the Earth, the umbra cone's radius R⊕ / cos f_u − |along| tan f_u, bounded below.
+    const double s_u = (kSunRadius_m - kEarthRadius_m) / d_m;
+    if (along_m < 0.0 && rho_m < kEarthRadius_m + along_m * s_u * (1.0 + s_u * s_u) - margin_m) return 0.0;
+  }
+  return IlluminatedFractionConicalDiscs(r_sat_I_m, r_Sun_I_m);
+}
+
+double IlluminatedFractionConicalDiscs(const Eigen::Vector3d& r_sat_I_m, const Eigen::Vector3d& r_Sun_I_m) {
   const Eigen::Vector3d to_sun_m = r_Sun_I_m - r_sat_I_m;
   const double r_m = r_sat_I_m.norm();
   const double d_m = to_sun_m.norm();

@@ -25,6 +25,19 @@
 /// darkening, the atmosphere's refraction and extinction (they widen the effective shadow by
 /// ~20–50 km of grazing height), the Moon's shadow.
 ///
+/// Quick exits: the overlap is needed only near the shadow. The discs overlap exactly where the
+/// satellite is inside the penumbra cone (the lines touching both spheres that cross between them,
+/// half-angle f with sin f = (R☉ + R⊕)/|r_Sun|), and the Earth's disc covers the Sun's exactly
+/// inside the umbra cone (sin f_u = (R☉ − R⊕)/|r_Sun|) behind the Earth. With the satellite at
+/// `along` = r·ŝ towards the Sun and ρ off the Sun line, IlluminatedFractionConical returns 1 when ρ
+/// exceeds an upper bound of the penumbra cone's radius there, R⊕ (1 + s²) − along · s (along ≥ 0)
+/// or + |along| s (1 + s²) (along < 0), by a margin of 1 m + 1e-6 |r|, and 0 when behind the Earth
+/// ρ is below a lower bound of the umbra cone's radius, R⊕ − |along| s_u (1 + s_u²), by the same
+/// margin; otherwise (and for s ≥ 0.01, a Sun nearer than 0.5 au) the disc overlap decides. The
+/// margin is 1e-6 rad seen from the satellite, far above the overlap's rounding (~1e-8 rad at
+/// worst), so the quick exits return exactly what the overlap would (test: bit-equal at random
+/// places and along the cones' edges); in LEO they spare the trigonometry on all but ~10 % of an
+/// orbit.
 /// Preconditions: |r| > R⊕ and |r_Sun − r| > R☉ (outside both bodies). Inside, the arguments of
 /// asin/acos are clamped, so the result stays a number in [0, 1]. Never throws; no allocation.
 #include <Eigen/Core>
@@ -35,6 +48,9 @@ enum class ShadowModel { kCylindrical, kConical };
 
 double IlluminatedFractionCylindrical(const Eigen::Vector3d& r_sat_I_m, const Eigen::Vector3d& r_Sun_I_m);
 double IlluminatedFractionConical(const Eigen::Vector3d& r_sat_I_m, const Eigen::Vector3d& r_Sun_I_m);
+/// The conical model's disc overlap at every place, without the quick exits (the reference the
+/// quick exits are tested against).
+double IlluminatedFractionConicalDiscs(const Eigen::Vector3d& r_sat_I_m, const Eigen::Vector3d& r_Sun_I_m);
 double IlluminatedFraction(ShadowModel model, const Eigen::Vector3d& r_sat_I_m, const Eigen::Vector3d& r_Sun_I_m);
 
 }  // namespace magsim

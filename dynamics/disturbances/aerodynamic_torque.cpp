@@ -38,4 +38,37 @@ SurfaceLoads AerodynamicLoads_B(std::span<const Facet> facets, const AeroFlow& f
   return loads;
 }
 
+std::vector<DragFacetTerms> DragTermsOf(std::span<const Facet> facets) {
+  std::vector<DragFacetTerms> terms;
+  std::vector<bool> paired(facets.size(), false);
+  for (std::size_t i = 0; i < facets.size(); ++i) {
+    if (paired[i]) continue;
+    DragFacetTerms t{facets[i].normal_B, (facets[i].drag_coefficient * facets[i].area_m2) * facets[i].r_cp_B_m,
+                     Eigen::Vector3d::Zero()};
+    for (std::size_t j = i + 1; j < facets.size(); ++j) {
+      if (paired[j] || facets[j].normal_B != -facets[i].normal_B) continue;
+      t.back_B_m3 = (facets[j].drag_coefficient * facets[j].area_m2) * facets[j].r_cp_B_m;
+      paired[j] = true;
+      break;
+    }
+    terms.push_back(t);
+  }
+  return terms;
+}
+
+Eigen::Vector3d AerodynamicTorque_B_Nm(std::span<const DragFacetTerms> terms, const Eigen::Vector3d& v_hat_B,
+                                       double dynamic_pressure_Pa) {
+  Eigen::Vector3d weighted_r_cp = Eigen::Vector3d::Zero();  // Σ (n̂·v̂) C_D A r_cp over the facets facing the flow [m³]
+  for (const DragFacetTerms& t : terms) {
+    const double c = t.normal_B.dot(v_hat_B);
+    // c > 0: the front faces the flow; c < 0: the back does, with n̂_back·v̂ = −c (c = 0: neither).
+    if (c > 0.0) {
+      weighted_r_cp += c * t.front_B_m3;
+    } else {
+      weighted_r_cp -= c * t.back_B_m3;
+    }
+  }
+  return (-dynamic_pressure_Pa * weighted_r_cp).cross(v_hat_B);
+}
+
 }  // namespace magsim

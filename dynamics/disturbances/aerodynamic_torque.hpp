@@ -12,6 +12,7 @@
 /// behind the centre of mass turns the body into the flow (weathervane stability); the test checks
 /// both on a single plate.
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -35,5 +36,24 @@ AeroFlow MakeAeroFlow(const Eigen::Vector3d& r_I_m, const Eigen::Vector3d& v_I_m
 /// Σ over the facets facing the flow. Zero for v_rel = 0 or ρ = 0. Never throws, no allocation;
 /// finite for finite input.
 SurfaceLoads AerodynamicLoads_B(std::span<const Facet> facets, const AeroFlow& flow);
+
+/// What the torque alone needs of the facets, worked out once. Every facet's force is a multiple
+/// of −v̂, so Σ r_cp × F = −q (Σ (n̂·v̂) C_D A r_cp) × v̂ over the facets facing the flow
+/// (q = ½ρ|v_rel|²). A facet and one whose normal is exactly opposite (a box's two faces on an axis)
+/// share one entry: one n̂·v̂ says which of the two faces the flow (at most one does).
+struct DragFacetTerms {
+  Eigen::Vector3d normal_B{Eigen::Vector3d::UnitZ()};  ///< n̂ of the front facet [-]
+  Eigen::Vector3d front_B_m3{Eigen::Vector3d::Zero()};  ///< C_D A r_cp of the facet along +n̂ [m³]
+  Eigen::Vector3d back_B_m3{Eigen::Vector3d::Zero()};   ///< C_D A r_cp of the facet along −n̂ (zero: none) [m³]
+};
+/// The facets' terms, opposite facets paired (the sum is the same in any grouping).
+std::vector<DragFacetTerms> DragTermsOf(std::span<const Facet> facets);
+
+/// The torque of AerodynamicLoads_B from the facets' terms, the flow's direction v̂_B (unit, body
+/// axes, or zero for no flow) and dynamic pressure q = ½ ρ |v_rel|² [Pa]: the same sum without the
+/// force, the speed's square root or a per-facet product that does not depend on the attitude.
+/// Never throws, no allocation.
+Eigen::Vector3d AerodynamicTorque_B_Nm(std::span<const DragFacetTerms> terms, const Eigen::Vector3d& v_hat_B,
+                                       double dynamic_pressure_Pa);
 
 }  // namespace magsim

@@ -27,6 +27,10 @@ struct DisturbanceInputs {
   Eigen::Vector3d r_Sun_I_m{Eigen::Vector3d::Zero()};  ///< the Sun from the Earth's centre in I [m] (zero when off)
   double illuminated_fraction{1.0};                    ///< ν ∈ [0, 1] (environment/shadow.hpp) [-]
   double t_s{0.0};                                     ///< time since the epoch [s]
+  /// (r_Sun − r) / |r_Sun − r|, the unit vector from the satellite to the Sun in I, and |r_Sun − r| [m]:
+  /// the environment's, shared with the sun sensor (zero when the Sun is off).
+  Eigen::Vector3d sun_direction_I{Eigen::Vector3d::Zero()};
+  double sun_distance_m{0.0};
 };
 
 class Disturbance {

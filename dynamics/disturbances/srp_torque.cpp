@@ -1,5 +1,7 @@
 #include "dynamics/disturbances/srp_torque.hpp"
 
+#include <cmath>
+
 #include <Eigen/Geometry>  // cross()
 
 #include "core/constants.hpp"
@@ -32,6 +34,47 @@ SurfaceLoads SolarRadiationLoads_B(std::span<const Facet> facets, const SunLight
     loads.tau_B_Nm += facet.r_cp_B_m.cross(F_B_N);
   }
   return loads;
+}
+
+namespace {
+
+SrpFacetSide SideOf(const Facet& facet) {
+  return {(facet.area_m2 * (1.0 - facet.specular)) * facet.r_cp_B_m, facet.r_cp_B_m.cross(facet.normal_B),
+          2.0 * facet.area_m2 * facet.specular, (2.0 / 3.0) * facet.area_m2 * facet.diffuse};
+}
+
+}  // namespace
+
+std::vector<SrpFacetTerms> SrpTermsOf(std::span<const Facet> facets) {
+  std::vector<SrpFacetTerms> terms;
+  std::vector<bool> paired(facets.size(), false);
+  for (std::size_t i = 0; i < facets.size(); ++i) {
+    if (paired[i]) continue;
+    SrpFacetTerms t{facets[i].normal_B, SideOf(facets[i]), SrpFacetSide{}};
+    for (std::size_t j = i + 1; j < facets.size(); ++j) {
+      if (paired[j] || facets[j].normal_B != -facets[i].normal_B) continue;
+      t.back = SideOf(facets[j]);
+      paired[j] = true;
+      break;
+    }
+    terms.push_back(t);
+  }
+  return terms;
+}
+
+Eigen::Vector3d SolarRadiationTorque_B_Nm(std::span<const SrpFacetTerms> terms, const Eigen::Vector3d& s_B,
+                                          double illuminated_pressure_N_m2) {
+  Eigen::Vector3d absorbed = Eigen::Vector3d::Zero();   // Σ c A (1 − ρ_s) r_cp [m³]
+  Eigen::Vector3d reflected = Eigen::Vector3d::Zero();  // Σ (2 A ρ_s c² + (2/3) A ρ_d c) r_cp × n̂ [m³]
+  for (const SrpFacetTerms& t : terms) {
+    const double n_dot_s = t.normal_B.dot(s_B);
+    // > 0: the front is sunlit; < 0: the back is, with n̂_back·ŝ = −n_dot_s (0: neither, adds 0).
+    const SrpFacetSide& side = n_dot_s > 0.0 ? t.front : t.back;
+    const double c = std::fabs(n_dot_s);
+    absorbed += c * side.absorbed_area_r_cp_B_m3;
+    reflected += (c * (side.specular_area_m2 * c + side.diffuse_area_m2)) * side.r_cp_cross_normal_B_m;
+  }
+  return -illuminated_pressure_N_m2 * (absorbed.cross(s_B) + reflected);
 }
 
 }  // namespace magsim

@@ -13,6 +13,7 @@
 /// Not modelled: the Earth's albedo and infrared emission, thermal re-radiation, facets shadowing
 /// each other, and the solar limb darkening in the penumbra.
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -39,5 +40,29 @@ SunLight MakeSunLight(const Eigen::Vector3d& r_sat_I_m, const Eigen::Vector3d& r
 /// Σ over the sunlit facets. Zero for ν = 0. Never throws, no allocation. Preconditions: |s_B| = 1,
 /// d > 0.
 SurfaceLoads SolarRadiationLoads_B(std::span<const Facet> facets, const SunLight& light);
+
+/// What the torque alone needs of the facets, worked out once. With c = n̂·ŝ the sum above is
+///   τ = −ν P [ (Σ c A (1 − ρ_s) r_cp) × ŝ + Σ (2 A ρ_s c² + (2/3) A ρ_d c) (r_cp × n̂) ]
+/// over the sunlit facets (c > 0): one cross product per call instead of two per facet. A facet and
+/// one whose normal is exactly opposite (a box's two faces on an axis) share one entry: one n̂·ŝ
+/// says which of the two is sunlit (at most one is).
+struct SrpFacetSide {
+  Eigen::Vector3d absorbed_area_r_cp_B_m3{Eigen::Vector3d::Zero()};  ///< A (1 − ρ_s) r_cp [m³]
+  Eigen::Vector3d r_cp_cross_normal_B_m{Eigen::Vector3d::Zero()};    ///< r_cp × n̂ (its own n̂) [m]
+  double specular_area_m2{0.0};                                      ///< 2 A ρ_s [m²]
+  double diffuse_area_m2{0.0};                                       ///< (2/3) A ρ_d [m²]
+};
+struct SrpFacetTerms {
+  Eigen::Vector3d normal_B{Eigen::Vector3d::UnitZ()};  ///< n̂ of the front facet [-]
+  SrpFacetSide front;                                  ///< the facet along +n̂
+  SrpFacetSide back;                                   ///< the facet along −n̂ (all zero: none)
+};
+/// The facets' terms, opposite facets paired (the sum is the same in any grouping).
+std::vector<SrpFacetTerms> SrpTermsOf(std::span<const Facet> facets);
+
+/// The torque of SolarRadiationLoads_B from the facets' terms, ŝ_B (unit, body axes) and the
+/// pressure times the illuminated fraction ν P [N/m²]. Never throws, no allocation.
+Eigen::Vector3d SolarRadiationTorque_B_Nm(std::span<const SrpFacetTerms> terms, const Eigen::Vector3d& s_B,
+                                          double illuminated_pressure_N_m2);
 
 }  // namespace magsim

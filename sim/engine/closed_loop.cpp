@@ -187,7 +187,7 @@ class Simulation {
     if (control_sample) {
       const Eigen::Vector3d& m_on = L.rods_off_when_sampling ? no_rod_field_ : L.m_delivered_B_Am2;
       const double nu = environment_.illuminated_fraction();
-      if (environment_.sun_enabled()) sun_B_ = R_BI * environment_.sun_direction_I();
+      if (columns_.sun) sun_B_ = R_BI * environment_.sun_direction_I();  // read by the sun sensor only
       L.Sample({attitude, R_BI, sample.R_OI, R_BO, L.body.w_BI_B_rad_s, environment_.w_OI_O_rad_s(), B_true_B,
                 L.body.wheel_momentum_Nms, m_on, t, sun_B_, nu},
                command, t);
@@ -208,7 +208,9 @@ class Simulation {
                                                environment_.v_I_m_s(),
                                                environment_.sun().r_Sun_I_m,
                                                environment_.illuminated_fraction(),
-                                               t};
+                                               t,
+                                               environment_.sun_direction_I(),
+                                               environment_.sun_distance_m()};
     for (const DisturbanceStage& d : disturbances_) {
       const Eigen::Vector3d T_B = d.stage->Torque_B_Nm(disturbance_inputs);
       T_ext_B += T_B;

@@ -15,7 +15,10 @@ FieldRunContext FieldRunContextOf(const ScenarioConfig& c) {
 }
 
 LoopEnvironment::LoopEnvironment(const ScenarioConfig& c)
-    : config_(c), orbit_(MakeOrbitPropagator(c.orbit, c.epoch)), truth_(c.field.truth, FieldRunContextOf(c)) {
+    : config_(c),
+      orbit_(MakeOrbitPropagator(c.orbit, c.epoch)),
+      truth_(c.field.truth, FieldRunContextOf(c)),
+      sun_track_(c.epoch) {
   models_.reserve(c.loops.size());
   model_field_I_.reserve(c.loops.size());
 }
@@ -51,9 +54,11 @@ void LoopEnvironment::Update(long long k, bool control_sample) {
   sample_.arg_latitude_rad = s.arg_latitude_rad;
   B_true_I_ = truth_.Field_I_T(sample_);
   if (sun_enabled_) {
-    sun_ = LowPrecisionSunPosition(config_.epoch.PlusSeconds(t));
+    sun_ = sun_track_.At(t);  // the ephemeris at knots every 600 s, interpolated (environment/sun_track.hpp)
     illuminated_fraction_ = IlluminatedFraction(config_.environment.shadow, sample_.r_I_m, sun_.r_Sun_I_m);
-    sun_direction_I_ = (sun_.r_Sun_I_m - sample_.r_I_m).normalized();
+    const Eigen::Vector3d to_sun_I_m = sun_.r_Sun_I_m - sample_.r_I_m;
+    sun_distance_m_ = to_sun_I_m.norm();
+    sun_direction_I_ = to_sun_I_m / sun_distance_m_;  // normalized(), with the norm kept
   }
   if (control_sample) {
     w_OI_O_ = orbit_->AngularVelocity_OI_O(s);

@@ -13,6 +13,7 @@
 #include "orbits/orbit_propagator.hpp"
 #include "environment/field_source.hpp"
 #include "environment/sun.hpp"
+#include "environment/sun_track.hpp"
 #include "sim/config/scenario_config.hpp"
 
 namespace magsim {
@@ -40,10 +41,14 @@ class LoopEnvironment {
   /// `environment`); called by the loop builder when a configured stage reads them.
   void EnableSun() { sun_enabled_ = true; }
   bool sun_enabled() const { return sun_enabled_; }
-  /// The Sun seen from the Earth's centre in I at the current step (valid when sun_enabled()).
+  /// The Sun seen from the Earth's centre in I at the current step (valid when sun_enabled()): the
+  /// ephemeris interpolated between knots 600 s apart (environment/sun_track.hpp; within 1e-12 rad
+  /// and 3.2e-11 relative of LowPrecisionSunPosition), the same for every stage that reads it.
   const SunPosition& sun() const { return sun_; }
   /// The unit vector from the satellite to the Sun in I at the current step (zero when the Sun is off).
   const Eigen::Vector3d& sun_direction_I() const { return sun_direction_I_; }
+  /// The satellite–Sun distance at the current step [m] (0 when the Sun is off).
+  double sun_distance_m() const { return sun_distance_m_; }
   /// The satellite's illuminated fraction ν ∈ [0, 1] at the current step (1 when the Sun is off).
   double illuminated_fraction() const { return illuminated_fraction_; }
 
@@ -74,8 +79,10 @@ class LoopEnvironment {
   Eigen::Vector3d v_I_m_s_{Eigen::Vector3d::Zero()};
   double time_s_{0.0};
   bool sun_enabled_{false};
+  InterpolatedSun sun_track_;
   SunPosition sun_{Eigen::Vector3d::Zero(), 0.0};
   Eigen::Vector3d sun_direction_I_{Eigen::Vector3d::Zero()};
+  double sun_distance_m_{0.0};
   double illuminated_fraction_{1.0};
 };
 

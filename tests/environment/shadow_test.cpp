@@ -5,11 +5,13 @@
 // φ_u = asin(R⊕/r) − α_u from the anti-Sun direction; an independent numerical integral of the
 // overlap of the two flat discs (the conical model's own geometry); an independent 1-D quadrature of
 // the exact fraction of the Sun's spherical cap hidden by the Earth's (which measures the flat-disc
-// approximation); invariants (ν = 1 in full sun, 0 in the umbra, monotone through the penumbra).
+// approximation); invariants (ν = 1 in full sun, 0 in the umbra, monotone through the penumbra); the
+// disc overlap without the quick exits, for the exits.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -198,6 +200,45 @@ TEST(environment_shadow, FullSunDeepUmbraAndMonotoneThroughThePenumbra) {
     previous = nu;
   }
   EXPECT_EQ(previous, 0.0);
+}
+
+// The quick exits of IlluminatedFractionConical (full sun outside the penumbra cone, umbra inside
+// the umbra cone) return exactly what the disc overlap returns. Truth: the overlap itself
+// (IlluminatedFractionConicalDiscs, tested above against the tangent cones and the quadrature),
+// bit for bit, at random places from 200 km to GEO and, where the exits could go wrong, at places
+// within a few margins of both cones' edges (the exact cone radii R⊕/cos f ∓ along tan f).
+TEST(environment_shadow, QuickExitsGiveExactlyTheDiscOverlap) {
+  std::mt19937_64 rng(29);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto unit = [&] { return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized(); };
+  int compared = 0, partial = 0, near_edges = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const Eigen::Vector3d s_hat = unit();
+    const double d_m = (0.983 + 0.034 * u(rng)) * kAstronomicalUnit_m;
+    const Eigen::Vector3d r_Sun = d_m * s_hat;
+    Eigen::Vector3d r;
+    if (trial % 2 == 0) {  // anywhere
+      r = (kEarthRadius_m + 200e3 + u(rng) * 36e6) * unit();
+    } else {  // near an edge: the penumbra cone's (odd halves) or the umbra cone's
+      const Eigen::Vector3d across = (unit() - s_hat * s_hat.dot(unit())).normalized();
+      const Eigen::Vector3d side = (across - s_hat * s_hat.dot(across)).normalized();
+      const double along = -(u(rng) * 4e7) + (trial % 4 == 1 ? 2e6 * u(rng) : 0.0);
+      const double sin_f = (trial % 4 == 1 ? kSunRadius_m + kEarthRadius_m : kSunRadius_m - kEarthRadius_m) / d_m;
+      const double cos_f = std::sqrt(1.0 - sin_f * sin_f), tan_f = sin_f / cos_f;
+      const double edge_m = trial % 4 == 1 ? kEarthRadius_m / cos_f - along * tan_f : kEarthRadius_m / cos_f + along * tan_f;
+      r = along * s_hat + (edge_m + (u(rng) - 0.5) * 2e3) * side;  // within ±1 km of the edge
+      if (r.norm() < kEarthRadius_m + 1e3) continue;
+      ++near_edges;
+    }
+    const double reference = IlluminatedFractionConicalDiscs(r, r_Sun);
+    ASSERT_EQ(IlluminatedFractionConical(r, r_Sun), reference) << trial << " r = " << r.transpose();
+    partial += reference > 0.0 && reference < 1.0;
+    ++compared;
+  }
+  std::printf("quick exits: %d places (%d near the cones' edges), %d in the penumbra\n", compared, near_edges, partial);
+  EXPECT_GT(near_edges, 50000);
+  EXPECT_GT(partial, 1000);  // the edges were sampled where the overlap decides
 }
 
 TEST(environment_shadow, StaysAFractionInsideTheEarth) {

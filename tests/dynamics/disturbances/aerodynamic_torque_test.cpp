@@ -6,6 +6,7 @@
 // the co-rotating atmosphere's velocity ω⊕ ẑ × r.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -92,6 +93,43 @@ TEST(disturbances_aero, BoxLoadsMatchTheProjectedAreaClosedFormAndVanishWithTheC
       ASSERT_LT((loads.tau_B_Nm - K_N * offset_m.cross(v_hat)).norm(), 1e-15 * K_N) << trial;
     }
   }
+}
+
+// The stages' torque-only sum from precomputed terms. Truths: the box's closed form above,
+// τ = q C_D A_proj (δ × v̂), and, for arbitrary facets (random normals, centres of pressure and
+// coefficients), the per-facet sum of AerodynamicLoads_B (the hand formula, tested above): the
+// terms only regroup that sum.
+TEST(disturbances_aero, TorqueFromPrecomputedTermsMatchesTheBoxClosedFormAndTheFacetSum) {
+  const Eigen::Vector3d d_m(0.1, 0.1, 0.34), offset_m(0.01, -0.02, 0.07);
+  const std::array<Facet, 6> box = BoxFacets(d_m, offset_m, {});
+  const std::vector<DragFacetTerms> box_terms = DragTermsOf(box);
+  ASSERT_EQ(box_terms.size(), 3u);  // the faces on each axis share an entry
+  const double q_Pa = 0.5 * kRho_kg_m3 * kSpeed_m_s * kSpeed_m_s;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Eigen::Vector3d v_hat = RandomUnit(rng);
+    const double projected_m2 = d_m.y() * d_m.z() * std::fabs(v_hat.x()) + d_m.z() * d_m.x() * std::fabs(v_hat.y()) +
+                                d_m.x() * d_m.y() * std::fabs(v_hat.z());
+    const double K_N = q_Pa * 2.2 * projected_m2;
+    ASSERT_LT((AerodynamicTorque_B_Nm(box_terms, v_hat, q_Pa) - K_N * offset_m.cross(v_hat)).norm(), 1e-15 * K_N) << trial;
+
+    std::vector<Facet> facets(1 + trial % 9);
+    for (std::size_t k = 0; k < facets.size(); ++k) {
+      Facet& f = facets[k];
+      f.area_m2 = 0.01 + u(rng);
+      // Every third facet opposite the one before it (paired), the others in random directions.
+      f.normal_B = k % 3 == 1 ? Eigen::Vector3d(-facets[k - 1].normal_B) : RandomUnit(rng);
+      f.r_cp_B_m = Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+      f.drag_coefficient = 4.0 * u(rng);
+    }
+    const std::vector<DragFacetTerms> terms = DragTermsOf(facets);
+    const Eigen::Vector3d expected = AerodynamicLoads_B(facets, {kSpeed_m_s * v_hat, kRho_kg_m3}).tau_B_Nm;
+    const Eigen::Vector3d got = AerodynamicTorque_B_Nm(terms, v_hat, q_Pa);
+    ASSERT_LT((got - expected).norm(), 1e-14 * (expected.norm() + q_Pa * 1e-3)) << trial;
+  }
+  // No flow: zero.
+  EXPECT_EQ(AerodynamicTorque_B_Nm(box_terms, Eigen::Vector3d::Zero(), 0.0), Eigen::Vector3d::Zero());
 }
 
 TEST(disturbances_aero, ForceScalesWithDensityAndTheSquareOfTheSpeed) {

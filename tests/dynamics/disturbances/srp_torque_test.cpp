@@ -4,8 +4,10 @@
 // at 1 au and ∝ 1/d²; no force in the umbra; for a box of uniform surface, zero torque about its
 // geometric centre (each face's force acts through its centroid along n̂ and ŝ, and the ŝ parts sum to
 // a force through the centre), hence τ = −δ × F for a centre of mass δ off the centre.
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -93,6 +95,57 @@ TEST(disturbances_srp, UniformBoxHasNoTorqueAboutItsCentreAndMinusDeltaCrossFOff
       const SurfaceLoads loads = SolarRadiationLoads_B(box, {s, kAstronomicalUnit_m, 1.0});
       ASSERT_LT((loads.tau_B_Nm + offset_m.cross(loads.F_B_N)).norm(), 1e-15 * loads.F_B_N.norm() + 1e-30) << trial;
     }
+  }
+}
+
+// The stages' torque-only sum from precomputed terms. Truths: the mirror, black and Lambert plates'
+// closed forms (τ = r_cp × F) and, for arbitrary facets, the per-facet sum of SolarRadiationLoads_B
+// (tested above against the closed forms): the terms only regroup that sum.
+TEST(disturbances_srp, TorqueFromPrecomputedTermsMatchesThePlatesClosedFormsAndTheFacetSum) {
+  for (double theta_deg : {0.0, 30.0, 60.0, 85.0, 120.0}) {
+    const double theta = theta_deg * kDegToRad, c = std::max(0.0, std::cos(theta));
+    const SunLight light = LightAt(theta);
+    const Facet mirror = PlateFacingZ(1.0, 0.0), black = PlateFacingZ(0.0, 0.0), lambert = PlateFacingZ(0.0, 1.0);
+    const Eigen::Vector3d F_mirror = -2.0 * kP1au_N_m2 * 2.0 * c * c * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d F_black = -kP1au_N_m2 * 2.0 * c * light.s_B;
+    const Eigen::Vector3d F_lambert = -kP1au_N_m2 * 2.0 * c * (light.s_B + (2.0 / 3.0) * Eigen::Vector3d::UnitZ());
+    for (const auto& [facet, F] : {std::pair{mirror, F_mirror}, std::pair{black, F_black}, std::pair{lambert, F_lambert}}) {
+      const Eigen::Vector3d tau =
+          SolarRadiationTorque_B_Nm(SrpTermsOf(std::span<const Facet>(&facet, 1)), light.s_B, kP1au_N_m2);
+      EXPECT_LT((tau - facet.r_cp_B_m.cross(F)).norm(), 1e-15 * kP1au_N_m2) << theta_deg;
+    }
+  }
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // A uniform box: τ = −δ × F about a centre of mass δ off the centre (the invariant above).
+  const Eigen::Vector3d offset_m(0.02, 0.0, -0.07);
+  const std::array<Facet, 6> box = BoxFacets({0.1, 0.1, 0.34}, offset_m, {2.2, 0.25, 0.35});
+  const std::vector<SrpFacetTerms> box_terms = SrpTermsOf(box);
+  ASSERT_EQ(box_terms.size(), 3u);  // the faces on each axis share an entry
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d s = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const Eigen::Vector3d F = SolarRadiationLoads_B(box, {s, kAstronomicalUnit_m, 1.0}).F_B_N;
+    ASSERT_LT((SolarRadiationTorque_B_Nm(box_terms, s, kP1au_N_m2) + offset_m.cross(F)).norm(), 1e-15 * F.norm()) << trial;
+  }
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<Facet> facets(1 + trial % 9);
+    for (std::size_t k = 0; k < facets.size(); ++k) {
+      Facet& f = facets[k];
+      f.area_m2 = 0.01 + u(rng);
+      // Every third facet opposite the one before it (paired), the others in random directions.
+      f.normal_B = k % 3 == 1 ? Eigen::Vector3d(-facets[k - 1].normal_B)
+                              : Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+      f.r_cp_B_m = Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+      f.specular = u(rng);
+      f.diffuse = (1.0 - f.specular) * u(rng);
+    }
+    const std::vector<SrpFacetTerms> terms = SrpTermsOf(facets);
+    const Eigen::Vector3d s = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const double d_m = (0.98 + 0.04 * u(rng)) * kAstronomicalUnit_m, nu = u(rng);
+    const Eigen::Vector3d expected = SolarRadiationLoads_B(facets, {s, d_m, nu}).tau_B_Nm;
+    const Eigen::Vector3d got = SolarRadiationTorque_B_Nm(terms, s, nu * SolarRadiationPressure_N_m2(d_m));
+    ASSERT_LT((got - expected).norm(), 1e-14 * kP1au_N_m2) << trial;  // |τ| ≲ P · 9 m² · 1 m
   }
 }
 

@@ -48,6 +48,14 @@ AtmosphereConfig Constant(double rho_kg_m3) {
   return a;
 }
 
+// The inputs with the satellite-to-Sun direction and distance filled in from r and r_Sun, as the
+// environment computes them.
+DisturbanceInputs WithSun(DisturbanceInputs in) {
+  in.sun_distance_m = (in.r_Sun_I_m - in.r_I_m).norm();
+  in.sun_direction_I = (in.r_Sun_I_m - in.r_I_m) / in.sun_distance_m;
+  return in;
+}
+
 // The plate's drag torque by hand for density rho at kr_I, kv_I, kR_BI.
 Eigen::Vector3d PlateTorqueByHand(double rho_kg_m3) {
   // ω⊕ ẑ × (R, 0, 0) = (0, ω⊕ R, 0); the rows of kR_BI pick (y, z, x) of v_rel.
@@ -102,7 +110,7 @@ TEST(disturbances_surface_stages, ABoxWithItsCentreOfMassAtTheCentreFeelsNoSurfa
   const double srp_scale = 4.5e-6 * 0.034 * 0.17;
   for (int i = 0; i < 50; ++i) {
     const Eigen::Matrix3d R_BI = R1(angle(rng)) * R2(angle(rng)) * R3(angle(rng));
-    const DisturbanceInputs in{R_BI, kr_I_m, kZeroField, kv_I_m_s, r_Sun_I_m, 1.0, static_cast<double>(i)};
+    const DisturbanceInputs in = WithSun({R_BI, kr_I_m, kZeroField, kv_I_m_s, r_Sun_I_m, 1.0, static_cast<double>(i)});
     EXPECT_LT(aero.Torque_B_Nm(in).norm(), 1e-14 * aero_scale) << i;
     EXPECT_LT(srp.Torque_B_Nm(in).norm(), 1e-14 * srp_scale) << i;
   }
@@ -115,7 +123,7 @@ TEST(disturbances_surface_stages, SrpOnABlackPlateAndAMirrorMatchTheClosedForms)
   const Eigen::Vector3d cp(-0.3, 0.0, 0.1);
   for (const double specular : {0.0, 1.0}) {
     const SolarRadiationDisturbance stage({Plate(specular)});
-    const DisturbanceInputs in{kR_BI, kr_I_m, kZeroField, kv_I_m_s, r_Sun_I_m, 1.0, 0.0};
+    const DisturbanceInputs in = WithSun({kR_BI, kr_I_m, kZeroField, kv_I_m_s, r_Sun_I_m, 1.0, 0.0});
     // Black: F = −P A ŝ; mirror: F = −2 P A n̂; here both along −x̂_B.
     const Eigen::Vector3d F(-(specular == 0.0 ? 1.0 : 2.0) * P * 0.2, 0.0, 0.0);
     const Eigen::Vector3d expected = cp.cross(F);
@@ -127,7 +135,7 @@ TEST(disturbances_surface_stages, SrpIsZeroInTheUmbraAndScalesWithTheIlluminated
   const Eigen::Vector3d r_Sun_I_m = kr_I_m + Eigen::Vector3d::UnitY() * kAstronomicalUnit_m;
   const SolarRadiationDisturbance stage({Plate()});
   const auto torque = [&](double nu) {
-    return stage.Torque_B_Nm({kR_BI, kr_I_m, kZeroField, kv_I_m_s, r_Sun_I_m, nu, 0.0});
+    return stage.Torque_B_Nm(WithSun({kR_BI, kr_I_m, kZeroField, kv_I_m_s, r_Sun_I_m, nu, 0.0}));
   };
   EXPECT_EQ(torque(0.0), Eigen::Vector3d::Zero());  // umbra
   ASSERT_GT(torque(1.0).norm(), 1e-8);

@@ -12,6 +12,7 @@
 #include "sim/engine/loop_environment.hpp"
 #include "environment/shadow.hpp"
 #include "environment/sun.hpp"
+#include "environment/sun_track.hpp"
 #include "tests/support/loop_samples.hpp"
 #include "sim/io/general_format.hpp"
 #include "sim/outputs/run_writer.hpp"
@@ -355,7 +356,8 @@ TEST(ClosedLoop, CheckReportsWhatTheRunUses) {
   EXPECT_THROW(CheckScenario(Short({"spacecraft.inertia_kgm2=[30, -40, 20]"})), InputError);
 }
 
-// Wiring (truth: the ephemeris and shadow functions called directly at the same instant and place):
+// Wiring (truth: the interpolated ephemeris and the shadow functions called directly at the same
+// instant and place, and the ephemeris itself within the interpolation's bound, sun_track.hpp):
 // with the Sun enabled, every step carries the Sun of epoch + t and the shadow model the section
 // `environment.shadow` names; without it the fraction stays 1 and nothing is computed.
 TEST(LoopEnvironmentSun, EnabledStepsCarryTheEphemerisAndTheConfiguredShadow) {
@@ -366,10 +368,14 @@ TEST(LoopEnvironmentSun, EnabledStepsCarryTheEphemerisAndTheConfiguredShadow) {
     EXPECT_FALSE(env.sun_enabled());
     EXPECT_EQ(env.illuminated_fraction(), 1.0);
     env.EnableSun();
+    InterpolatedSun sun(c.epoch);
     for (long long k = 0; k < c.StepCount(); k += 50) {
       env.Update(k, false);
-      const SunPosition expected = LowPrecisionSunPosition(c.epoch.PlusSeconds(static_cast<double>(k) * c.step_s));
+      const double t = static_cast<double>(k) * c.step_s;
+      const SunPosition expected = sun.At(t);
       EXPECT_EQ(env.sun().r_Sun_I_m, expected.r_Sun_I_m);
+      const Eigen::Vector3d ephemeris = LowPrecisionSunPosition(c.epoch.PlusSeconds(t)).r_Sun_I_m;
+      EXPECT_LT((env.sun().r_Sun_I_m - ephemeris).norm(), 3.2e-11 * ephemeris.norm());
       EXPECT_EQ(env.illuminated_fraction(),
                 IlluminatedFraction(c.environment.shadow, env.sample().r_I_m, expected.r_Sun_I_m));
     }
