@@ -39,20 +39,12 @@ SurfaceLoads AerodynamicLoads_B(std::span<const Facet> facets, const AeroFlow& f
 }
 
 std::vector<DragFacetTerms> DragTermsOf(std::span<const Facet> facets) {
+  const auto term = [&](std::size_t i) -> Eigen::Vector3d {
+    if (i == kNoFacet) return Eigen::Vector3d::Zero();
+    return (facets[i].drag_coefficient * facets[i].area_m2) * facets[i].r_cp_B_m;
+  };
   std::vector<DragFacetTerms> terms;
-  std::vector<bool> paired(facets.size(), false);
-  for (std::size_t i = 0; i < facets.size(); ++i) {
-    if (paired[i]) continue;
-    DragFacetTerms t{facets[i].normal_B, (facets[i].drag_coefficient * facets[i].area_m2) * facets[i].r_cp_B_m,
-                     Eigen::Vector3d::Zero()};
-    for (std::size_t j = i + 1; j < facets.size(); ++j) {
-      if (paired[j] || facets[j].normal_B != -facets[i].normal_B) continue;
-      t.back_B_m3 = (facets[j].drag_coefficient * facets[j].area_m2) * facets[j].r_cp_B_m;
-      paired[j] = true;
-      break;
-    }
-    terms.push_back(t);
-  }
+  for (const OppositeFacets& g : PairOppositeFacets(facets)) terms.push_back({facets[g.front].normal_B, term(g.front), term(g.back)});
   return terms;
 }
 

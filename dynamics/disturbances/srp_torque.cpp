@@ -47,17 +47,9 @@ SrpFacetSide SideOf(const Facet& facet) {
 
 std::vector<SrpFacetTerms> SrpTermsOf(std::span<const Facet> facets) {
   std::vector<SrpFacetTerms> terms;
-  std::vector<bool> paired(facets.size(), false);
-  for (std::size_t i = 0; i < facets.size(); ++i) {
-    if (paired[i]) continue;
-    SrpFacetTerms t{facets[i].normal_B, SideOf(facets[i]), SrpFacetSide{}};
-    for (std::size_t j = i + 1; j < facets.size(); ++j) {
-      if (paired[j] || facets[j].normal_B != -facets[i].normal_B) continue;
-      t.back = SideOf(facets[j]);
-      paired[j] = true;
-      break;
-    }
-    terms.push_back(t);
+  for (const OppositeFacets& g : PairOppositeFacets(facets)) {
+    terms.push_back({facets[g.front].normal_B, SideOf(facets[g.front]),
+                     g.back == kNoFacet ? SrpFacetSide{} : SideOf(facets[g.back])});
   }
   return terms;
 }

@@ -59,4 +59,21 @@ std::array<Facet, 6> BoxFacets(const Eigen::Vector3d& dimensions_m, const Eigen:
   return facets;
 }
 
+std::vector<OppositeFacets> PairOppositeFacets(std::span<const Facet> facets) {
+  std::vector<OppositeFacets> groups;
+  std::vector<bool> taken(facets.size(), false);
+  for (std::size_t i = 0; i < facets.size(); ++i) {
+    if (taken[i]) continue;
+    OppositeFacets g{i, kNoFacet};
+    for (std::size_t j = i + 1; j < facets.size() && g.back == kNoFacet; ++j) {
+      if (!taken[j] && facets[j].normal_B == -facets[i].normal_B) {
+        g.back = j;
+        taken[j] = true;
+      }
+    }
+    groups.push_back(g);
+  }
+  return groups;
+}
+
 }  // namespace magsim

@@ -8,6 +8,9 @@
 /// such as the box below, an approximation for panels or booms that can hide other facets.
 /// The centre of pressure of a fully exposed flat facet is its centroid.
 #include <array>
+#include <cstddef>
+#include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -41,6 +44,16 @@ struct SurfaceCoefficients {
 /// ("dimensions_m: …"), a centre of mass outside the box ("com_offset_B_m: …") or bad coefficients.
 std::array<Facet, 6> BoxFacets(const Eigen::Vector3d& dimensions_m, const Eigen::Vector3d& com_offset_B_m,
                                const SurfaceCoefficients& coefficients);
+
+/// The facets grouped for the torque sums: each facet once, a facet whose normal is exactly the
+/// negation of an earlier unpaired one's as that one's `back` (at most one of such a pair faces any
+/// given direction, so one n̂·x̂ serves both). In the facets' order of their first member.
+struct OppositeFacets {
+  std::size_t front;  ///< index of the facet along +n̂
+  std::size_t back;   ///< index of the facet along −n̂, or kNoFacet
+};
+inline constexpr std::size_t kNoFacet = static_cast<std::size_t>(-1);
+std::vector<OppositeFacets> PairOppositeFacets(std::span<const Facet> facets);
 
 /// Force and torque of a set of facets on the body, body axes: a signal of each surface-force stage.
 struct SurfaceLoads {

@@ -202,19 +202,21 @@ class Simulation {
     }
     L.m_delivered_B_Am2 = out.m_B_Am2;
     Eigen::Vector3d T_ext_B = out.T_mag_B_Nm;
-    const DisturbanceInputs disturbance_inputs{R_BI,
-                                               sample.r_I_m,
-                                               B_true_B,
-                                               environment_.v_I_m_s(),
-                                               environment_.sun().r_Sun_I_m,
-                                               environment_.illuminated_fraction(),
-                                               t,
-                                               environment_.sun_direction_I(),
-                                               environment_.sun_distance_m()};
-    for (const DisturbanceStage& d : disturbances_) {
-      const Eigen::Vector3d T_B = d.stage->Torque_B_Nm(disturbance_inputs);
-      T_ext_B += T_B;
-      if (columns_.disturbances) T_sources_B_[d.source] = T_B;
+    if (!disturbances_.empty()) {  // nothing to build for a run without disturbances
+      const DisturbanceInputs disturbance_inputs{R_BI,
+                                                 sample.r_I_m,
+                                                 B_true_B,
+                                                 environment_.v_I_m_s(),
+                                                 environment_.sun().r_Sun_I_m,
+                                                 environment_.illuminated_fraction(),
+                                                 t,
+                                                 environment_.sun_direction_I(),
+                                                 environment_.sun_distance_m()};
+      for (const DisturbanceStage& d : disturbances_) {
+        const Eigen::Vector3d T_B = d.stage->Torque_B_Nm(disturbance_inputs);
+        T_ext_B += T_B;
+        if (columns_.disturbances) T_sources_B_[d.source] = T_B;
+      }
     }
     if (log_now) Log(li, t, attitude, B_true_B, R_BO, &out);
     if (!L.metrics.Accumulate(L.law_output.T_c_B_Nm, L.allocation.m_B_Am2, out, L.allocation.near_singular, c_.step_s, L.mode())) {
