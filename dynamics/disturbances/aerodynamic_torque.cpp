@@ -38,4 +38,29 @@ SurfaceLoads AerodynamicLoads_B(std::span<const Facet> facets, const AeroFlow& f
   return loads;
 }
 
+std::vector<DragFacetTerms> DragTermsOf(std::span<const Facet> facets) {
+  const auto term = [&](std::size_t i) -> Eigen::Vector3d {
+    if (i == kNoFacet) return Eigen::Vector3d::Zero();
+    return (facets[i].drag_coefficient * facets[i].area_m2) * facets[i].r_cp_B_m;
+  };
+  std::vector<DragFacetTerms> terms;
+  for (const OppositeFacets& g : PairOppositeFacets(facets)) terms.push_back({facets[g.front].normal_B, term(g.front), term(g.back)});
+  return terms;
+}
+
+Eigen::Vector3d AerodynamicTorque_B_Nm(std::span<const DragFacetTerms> terms, const Eigen::Vector3d& v_hat_B,
+                                       double dynamic_pressure_Pa) {
+  Eigen::Vector3d weighted_r_cp = Eigen::Vector3d::Zero();  // Σ (n̂·v̂) C_D A r_cp over the facets facing the flow [m³]
+  for (const DragFacetTerms& t : terms) {
+    const double c = t.normal_B.dot(v_hat_B);
+    // c > 0: the front faces the flow; c < 0: the back does, with n̂_back·v̂ = −c (c = 0: neither).
+    if (c > 0.0) {
+      weighted_r_cp += c * t.front_B_m3;
+    } else {
+      weighted_r_cp -= c * t.back_B_m3;
+    }
+  }
+  return (-dynamic_pressure_Pa * weighted_r_cp).cross(v_hat_B);
+}
+
 }  // namespace magsim
