@@ -321,7 +321,6 @@ CampaignSpec LoadCampaignSpecFromNode(const YAML::Node& root, const CampaignSour
       top.Fail("seed", "must be a whole number in [0, 1e18)" + YamlTypeNote(seed, IsNumberScalar));
     }
     spec.seed = std::stoull(t);
-    top.Number("seed", 0.0);  // counts the key as read
   }
   for (YamlReader& item : top.Elements("set", "must be a list of \"dotted.key=VALUE\" texts, as for --set")) {
     const std::string flag = IsTextScalar(item.node()) ? item.node().Scalar() : std::string();
