@@ -84,7 +84,14 @@ void RejectDuplicateKeysAt(const YAML::Node& node, const std::string& path, cons
   if (!node.IsMap()) return;
   std::map<std::string, YAML::Mark> first;
   for (const auto& kv : node) {
-    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+    // A configuration key is a name: a list, a map or a null as a key (`[a]: 1`, `{x: 1}: 2`,
+    // `~: 1`, `? : 1`) names nothing a reader could look up, so it is refused here, once for every
+    // reader, rather than met later as a node that cannot be read.
+    if (!kv.first.IsScalar()) {
+      throw InputError(file + ":" + LineColumn(kv.first.Mark()) + ": " + (path.empty() ? "" : path + ": ") + "key " +
+                       Describe(kv.first) + ": a key must be a plain text name (not a list, a map or a null)");
+    }
+    const std::string key = kv.first.Scalar();
     // The path is for messages only: each part clipped, so that deep paths of long keys stay short.
     const std::string key_path = path.empty() ? ClipForMessage(key) : path + "." + ClipForMessage(key);
     const auto [it, inserted] = first.emplace(key, kv.first.Mark());

@@ -33,7 +33,9 @@ std::string ReadConfigText(const std::string& path);
 
 /// Throws InputError "file:L:C: key.path: duplicate key (first at line L0:C0)" for the first map in
 /// `node` (depth first, in document order) that gives a key twice. yaml-cpp keeps both entries and
-/// its lookup returns the first, so a repeated key would otherwise be read silently wrong.
+/// its lookup returns the first, so a repeated key would otherwise be read silently wrong. Also
+/// throws "file:L:C: path: a key must be a plain text name …" for a key that is a list, a map or a
+/// null, which no reader could look up.
 void RejectDuplicateKeys(const YAML::Node& node, const std::string& file);
 
 /// Parses `text`, the configuration named `name` in messages, into a map of sections (an empty

@@ -65,5 +65,19 @@ TEST(YamlReaderRequireOnlyKeys, TheFirstOtherKeyIsNamedAtItsOwnPositionWithTheSo
   EXPECT_EQ(Message([&] { r.RequireOnlyKeys({"maxx", "min"}); }), "(accepted)");
 }
 
+// A list, a map or a null used as a key names nothing a reader could look up; yaml-cpp returns an
+// unreadable node for it, which the fuzzer met as an internal error (a Monte Carlo `set:` map with
+// the key `[a]`). The document pass refuses it for every reader, at the key's own line:column.
+TEST(YamlDocumentKeys, ListMapAndNullKeysAreRefusedWhereTheyStand) {
+  EXPECT_EQ(Message([] { Read("a:\n  [x]: 1\n"); }),
+            "t.yaml:2:3: a: key [x]: a key must be a plain text name (not a list, a map or a null)");
+  EXPECT_EQ(Message([] { Read("set: {{x: 1}: 2}\n"); }),
+            "t.yaml:1:7: set: key {x: 1}: a key must be a plain text name (not a list, a map or a null)");
+  EXPECT_EQ(Message([] { Read("~: 1\n"); }),
+            "t.yaml:1:1: key (empty): a key must be a plain text name (not a list, a map or a null)");
+  EXPECT_EQ(Message([] { Read("l:\n  - {? : 1}\n"); }).rfind("t.yaml:2:", 0), 0u);
+  EXPECT_EQ(Message([] { Read("a: {b: 1}\n'~': 2\n"); }), "(accepted)");  // quoted text is a name
+}
+
 }  // namespace
 }  // namespace magsim

@@ -319,6 +319,9 @@ TEST_F(MonteCarlo, BadDispersionSpecsAreRejectedWithTheKeyPath) {
   EXPECT_EQ(message("  - grid: [{set: {orbit.inclination_deg: 45}}]\n"),
             file + ":6:12: dispersions[0].grid[0] = {set: {orbit.inclination_deg: 45}}: a group of overrides needs a label (it is what runs.csv "
                    "records)");
+  // A list as a key of a group's overrides (a fuzzer finding: it was an internal error, exit 3).
+  EXPECT_EQ(message("  - grid: [{label: a, set: {[orbit]: 45}}]\n"),
+            file + ":6:29: dispersions[0].grid[0].set: key [orbit]: a key must be a plain text name (not a list, a map or a null)");
   // Unknown scenario key and an out-of-range value: the scenario's own message, inside the entry's.
   const std::string unknown = message("  - {key: orbit.raan_degg, uniform: {min: 0, max: 360}}\n");
   EXPECT_EQ(unknown.rfind(file + ":6:5: dispersions[0] (orbit.raan_degg): the scenario rejects", 0), 0u) << unknown;
