@@ -9,6 +9,7 @@ add_library(magsim_core
   random_stream.cpp
   schema.cpp
   range_check.cpp
+  sincos_block.cpp
 )
 target_include_directories(magsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(magsim_core PUBLIC Eigen3::Eigen)

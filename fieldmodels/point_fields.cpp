@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/constants.hpp"
+#include "core/sincos_block.hpp"
 #include "fieldmodels/frames.hpp"
 
 namespace magsim {
@@ -26,6 +27,7 @@ namespace {
 
 // One block's workspace, structure of arrays: each stage below is one loop over the block's points.
 struct BlockWorkspace {
+  std::array<double, kPointFieldBlock> lat_rad, lon_rad;                    // [rad]
   std::array<double, kPointFieldBlock> sin_lat, cos_lat, sin_lon, cos_lon;  // [-]
   std::array<double, kPointFieldBlock> height_m;                            // height or radius [m]
   std::array<double, kPointFieldBlock> x_m, y_m, z_m;                       // r_E [m]
@@ -46,17 +48,16 @@ void FieldAtPoints(GeomagneticField& field, const FieldPoints& p, const std::fun
     field.SetDecimalYear(year);
     std::size_t n = 1;
     while (n < kPointFieldBlock && first + n < p.count && p.decimal_year[first + n] == year) ++n;
-    // The sine and cosine of each angle once, for the position and for the rotation to NED. The
-    // library calls stay scalar (a vector sine would not give the same bits); the stages around them
-    // are loops the compiler vectorises.
+    // The sine and cosine of each angle once, for the position and for the rotation to NED, by the
+    // vectorised kernel (within 1 ulp; the library's scalar calls were a tenth of a point's cost).
+    // The stages around them are loops the compiler vectorises too.
     for (std::size_t k = 0; k < n; ++k) {
-      const double lat = p.latitude_deg[first + k] * kDegToRad, lon = p.longitude_deg[first + k] * kDegToRad;
-      w->sin_lat[k] = std::sin(lat);
-      w->cos_lat[k] = std::cos(lat);
-      w->sin_lon[k] = std::sin(lon);
-      w->cos_lon[k] = std::cos(lon);
+      w->lat_rad[k] = p.latitude_deg[first + k] * kDegToRad;
+      w->lon_rad[k] = p.longitude_deg[first + k] * kDegToRad;
       w->height_m[k] = p.altitude_or_radius_km[first + k] * 1000.0;
     }
+    SinCosBlock(n, w->lat_rad.data(), w->sin_lat.data(), w->cos_lat.data());
+    SinCosBlock(n, w->lon_rad.data(), w->sin_lon.data(), w->cos_lon.data());
     if (geodetic) {
       GeodeticToEcef(n, angles, w->height_m.data(), w->x_m.data(), w->y_m.data(), w->z_m.data());
     } else {
