@@ -18,6 +18,8 @@ add_library(magsim_control_laws
   momentum_bias.cpp
   acquisition_exit.cpp
   quaternion_attitude_law.cpp
+  spin_up_law.cpp
+  momentum_bias_law.cpp
 )
 target_include_directories(magsim_control_laws PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 # magsim_dynamics: the unloading lever uses the plant's gravity-gradient torque.

@@ -11,13 +11,15 @@
 #include "control/laws/bdot.hpp"
 #include "control/laws/control_law.hpp"
 #include "control/laws/controller_config.hpp"
+#include "control/laws/momentum_bias_sections.hpp"
 #include "control/laws/quaternion_pd_section.hpp"
 #include "control/laws/rod_limits.hpp"
 
 namespace magsim {
 
 /// What a law is for: the mode sequence reports the end of the first detumbling mode as the
-/// detumble time, and wheel unloading runs in pointing modes.
+/// detumble time, and wheel unloading runs in pointing modes. The detumbling laws (bdot, spin_up)
+/// are those that command B-dot through the rods and read the `bdot` section.
 enum class LawRole { kDetumble, kPointing };
 
 /// Everything a law may be built from (filled once per loop by the engine).
@@ -29,6 +31,8 @@ struct LawContext {
   RodSet rods;                            ///< the rods a directly commanded dipole must fit
   const QuaternionPdSection& quaternion_pd;  ///< the quaternion law's gains and target
   Eigen::Matrix3d inertia_kgm2;           ///< the body inertia the laws' inertia-scaled gains use [kg·m²]
+  const SpinUpSection& spin_up;           ///< the spin_up law's wheel bias, gain and torque limit
+  const MomentumBiasSection& momentum_bias;  ///< the momentum_bias law's bias and gains
 };
 
 struct ControlLawEntry {
@@ -38,7 +42,7 @@ struct ControlLawEntry {
   std::unique_ptr<ControlLaw> (*make)(const LawContext& context);
 };
 
-extern const std::array<ControlLawEntry, 3> kControlLaws;
+extern const std::array<ControlLawEntry, 5> kControlLaws;
 
 /// The registry entry named `name` (an always-on check that it exists: names come from the table).
 const ControlLawEntry& LawNamed(std::string_view name);

@@ -11,7 +11,7 @@ FlightModesLaw::FlightModesLaw(ModeSequencer sequencer, std::vector<std::unique_
 }
 
 LawOutput FlightModesLaw::Sample(const Measurement& m, const Eigen::Vector3d& command_rad, double time_s) {
-  const bool changed = sequencer_.Update(sample_++, m.w_BI_B_rad_s.norm(), m.w_BO_B_rad_s.norm());
+  const bool changed = sequencer_.Update(sample_++, m);
   ControlLaw& law = *laws_[sequencer_.active()];
   if (changed) law.Restart(m);
   if (!unloading_ || sequencer_.active_spec().law->role != LawRole::kPointing) return law.Sample(m, command_rad, time_s);

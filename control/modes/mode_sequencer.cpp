@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "control/laws/acquisition_exit.hpp"
+#include "control/laws/momentum_bias_law.hpp"
 #include "core/input_error.hpp"
 
 namespace magsim {
@@ -17,14 +19,17 @@ long long WholeMultiple(double x, double period) {
 
 }  // namespace
 
-ModeSequencer::ModeSequencer(std::vector<ModeSpec> modes, double sample_period_s)
-    : modes_(std::move(modes)), period_s_(sample_period_s) {
+ModeSequencer::ModeSequencer(std::vector<ModeSpec> modes, double sample_period_s, double bias_momentum_Nms)
+    : modes_(std::move(modes)), period_s_(sample_period_s), bias_momentum_Nms_(bias_momentum_Nms) {
   if (modes_.empty()) throw InputError("modes: needs at least one mode");
   if (!(period_s_ > 0.0)) throw InputError("modes: the control period must be > 0");
   for (const ModeSpec& m : modes_) {
     Ticks t;
     if (m.exit) {
-      t.hold = WholeMultiple(m.exit->for_s, period_s_);
+      if (m.exit->wheel_at_bias && !(bias_momentum_Nms_ < 0.0)) {
+        throw InputError("modes." + ClipForMessage(m.name) + ".exit.wheel_at_bias: needs spin_up.bias_momentum_Nms < 0");
+      }
+      t.hold = WholeMultiple(m.exit->hold_s(), period_s_);
       if (t.hold < 0) throw InputError("modes." + ClipForMessage(m.name) + ".exit.for_s: must be a whole multiple of the control period");
     }
     if (std::isfinite(m.max_duration_s)) {
@@ -40,13 +45,34 @@ ModeSequencer::ModeSequencer(std::vector<ModeSpec> modes, double sample_period_s
 }
 
 bool ModeSequencer::Update(long long j, double rate_inertial_rad_s, double rate_orbital_rad_s) {
+  Measurement m;
+  m.w_BI_B_rad_s.x() = rate_inertial_rad_s;
+  m.w_BO_B_rad_s.x() = rate_orbital_rad_s;
+  return Update(j, m);
+}
+
+bool ModeSequencer::Update(long long j, const Measurement& measurement) {
   if (active_ + 1 == modes_.size()) return false;  // the last mode never ends
   const ModeSpec& m = modes_[active_];
   const Ticks& t = ticks_[active_];
   bool done = t.max >= 0 && j - start_sample_ >= t.max;
   if (m.exit) {
-    const double rate = m.exit->frame == RateFrame::kInertial ? rate_inertial_rad_s : rate_orbital_rad_s;
-    if (rate < m.exit->rate_below_rad_s) {
+    const ModeExit& e = *m.exit;
+    bool holds = false;
+    if (e.wheel_at_bias) {
+      AcquisitionExitConfig a;
+      a.wheel_tolerance_fraction = e.wheel_at_bias->tolerance_fraction;
+      holds = SpinUpCondition(a, measurement.wheel_momentum_Nms, bias_momentum_Nms_);
+    } else if (e.nadir_captured) {
+      AcquisitionExitConfig a;
+      a.capture_pointing_rad = e.nadir_captured->pointing_rad;
+      a.capture_rate_rad_s = e.nadir_captured->rate_below_rad_s;
+      holds = CaptureCondition(a, EstimatedQ_OB(measurement), measurement.w_BO_B_rad_s);
+    } else {
+      const Eigen::Vector3d& w = e.frame == RateFrame::kInertial ? measurement.w_BI_B_rad_s : measurement.w_BO_B_rad_s;
+      holds = w.norm() < e.rate_below_rad_s;
+    }
+    if (holds) {
       if (below_since_ < 0) below_since_ = j;
       done = done || j - below_since_ >= t.hold;
     } else {

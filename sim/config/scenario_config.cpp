@@ -52,16 +52,25 @@ void ValidateModes(const ScenarioConfig& c, const schema::Checker& check) {
     if (!last && !m.exit && !m.max_duration_given) {
       check.Fail(at + ".exit", "every mode but the last needs exit {rate_below_deg_s, for_s, frame} and/or max_duration_s");
     }
-    if (m.exit) check.Require(OnSampleGrid(m.exit->for_s, period_s), at + ".exit.for_s", period_rule);
+    if (m.exit) {
+      const char* const hold_key = m.exit->wheel_at_bias ? ".exit.wheel_at_bias.for_s"
+                                   : m.exit->nadir_captured ? ".exit.nadir_captured.for_s" : ".exit.for_s";
+      check.Require(OnSampleGrid(m.exit->hold_s(), period_s), at + hold_key, period_rule);
+      // The wheel's target is the spin-up's bias: the exit belongs to a spin_up mode.
+      if (m.exit->wheel_at_bias) {
+        check.Require(m.law->name == "spin_up", at + ".exit.wheel_at_bias",
+                      "ends a spin-up: the mode's law must be spin_up (its target is spin_up.bias_momentum_Nms)");
+      }
+    }
     if (m.max_duration_given) check.Require(OnSampleGrid(m.max_duration_s, period_s), at + ".max_duration_s", period_rule);
   }
   check.Require(c.controller.law->role == LawRole::kPointing, "controller.law",
-                "must be a pointing law (pd or quaternion_pd); detumbling laws fly in `modes`");
+                "must be a pointing law (pd, quaternion_pd or momentum_bias); detumbling laws fly in `modes`");
   if (c.controller.law_given && !f.modes.empty()) {
     check.Fail("controller.law", "applies only to a run without `modes` (each mode names its own law)");
   }
-  if (f.bdot && !f.HasBdot()) check.Fail("bdot", "is used only by modes with law: bdot, and there are none");
-  if (!f.bdot && f.HasBdot()) check.Fail("bdot", "a mode has law: bdot: give bdot {variant, gain}");
+  if (f.bdot && !f.HasBdot()) check.Fail("bdot", "is used only by modes with law: bdot or spin_up, and there are none");
+  if (!f.bdot && f.HasBdot()) check.Fail("bdot", "a mode has law: bdot or spin_up: give bdot {variant, gain}");
   if (f.bdot) {
     const BdotConfig& b = *f.bdot;
     if (b.variant == BdotVariant::kBangBang) {
@@ -87,6 +96,35 @@ void ValidateModes(const ScenarioConfig& c, const schema::Checker& check) {
       check.Require(std::fabs(I[0] - I[8]) >= 1e-3 * std::max(I[0], I[8]), "unloading.method",
                     "pitch_offset needs I_x and I_z to differ by at least 0.1 % (its lever is 3n²(I_x − I_z))");
     }
+  }
+}
+
+// The momentum-bias laws against the spacecraft: a wheel that holds the bias and is commanded, the
+// same bias in both sections, and the nutation-damping gain condition of momentum_bias.hpp.
+void ValidateMomentumBias(const ScenarioConfig& c, const schema::Checker& check) {
+  const bool spin_up = c.FliesLaw("spin_up");
+  const bool bias = c.FliesLaw("momentum_bias");
+  if (!spin_up && !bias) return;
+  const char* const law = spin_up ? "spin_up" : "momentum_bias";
+  const std::string bias_key = std::string(law) + ".bias_momentum_Nms";
+  check.Require(c.actuators.wheel, "actuators.wheel.present", std::string("must be true: ") + law + " needs the wheel on y_B");
+  check.Require(c.allocation.method->uses_wheel, "allocation.method",
+                std::string("must command the wheel (eq24, least_squares or cross_product) for ") + law);
+  const double h_b = spin_up ? c.spin_up.bias_momentum_Nms : c.momentum_bias.bias_momentum_Nms;
+  check.Require(std::fabs(h_b) <= c.actuators.max_wheel_momentum_Nms, bias_key,
+                "must be within actuators.wheel.max_momentum_Nms");
+  if (spin_up && bias) {
+    check.Require(c.momentum_bias.bias_momentum_Nms == c.spin_up.bias_momentum_Nms, "momentum_bias.bias_momentum_Nms",
+                  "must equal spin_up.bias_momentum_Nms (the pointing law assumes the bias the spin-up reaches)");
+  }
+  if (bias && c.momentum_bias.precession_rate_1_s > 0.0) {
+    // d > 2σ I_x I_z / (I_x + I_z): otherwise the cross-fed roll/yaw terms pump the nutation faster
+    // than the rate terms damp it (momentum_bias.hpp, design rates).
+    const std::array<double, 9>& I = c.spacecraft.inertia_kgm2;
+    const double d_min = 2.0 * c.momentum_bias.precession_rate_1_s * I[0] * I[8] / (I[0] + I[8]);
+    check.Require(c.momentum_bias.nutation_damping_Nms_rad > d_min, "momentum_bias.nutation_damping_Nms_rad",
+                  "must exceed 2 σ I_x I_z / (I_x + I_z) = " + schema::NumberText(d_min) +
+                      " N·m·s/rad (the nutation is pumped otherwise)");
   }
 }
 
@@ -210,6 +248,7 @@ void ScenarioConfig::Validate(const schema::Checker& check) const {
                   "must be 0 without a wheel (actuators.wheel.present: false)");
   }
   ValidateModes(*this, check);
+  ValidateMomentumBias(*this, check);
   ValidateDetermination(*this, check);
 }
 

@@ -17,6 +17,7 @@
 #include "control/laws/bdot.hpp"
 #include "control/laws/controller_config.hpp"
 #include "control/laws/law_registry.hpp"
+#include "control/laws/momentum_bias_sections.hpp"
 #include "control/laws/quaternion_pd_section.hpp"
 #include "control/laws/unloading.hpp"
 #include "control/modes/mode_sequencer.hpp"
@@ -123,7 +124,7 @@ struct ControllerSection : ControllerConfig {
   void Describe(V& v) {
     ControllerConfig::Describe(v);
     v(schema::Choice("law", law, kControlLaws).Given(&law_given)
-          .Doc("the pointing law of a run without modes (and of the implicit mode of `unloading` alone): pd or quaternion_pd"));
+          .Doc("the pointing law of a run without modes (and of the implicit mode of `unloading` alone): pd, quaternion_pd or momentum_bias"));
   }
 };
 
@@ -139,6 +140,8 @@ struct ScenarioConfig {
   SpacecraftSection spacecraft;
   ControllerSection controller;
   QuaternionPdSection quaternion_pd;   ///< the quaternion_pd law's gains and target (used when a law is quaternion_pd)
+  SpinUpSection spin_up;               ///< the spin_up law's bias, gain and torque limit (used when a mode flies spin_up)
+  MomentumBiasSection momentum_bias;   ///< the momentum_bias law's bias and gains (used when a law is momentum_bias)
   std::vector<AttitudeCommand> commands;
   ActuatorLimits actuators;
   AllocationConfig allocation;
@@ -177,12 +180,18 @@ struct ScenarioConfig {
     v(List("loops", loops).MinSize(1).Rule("needs at least one loop {name, actuation, model}")
           .Doc("the loops flown side by side"));
     v(List("modes", flight.modes).Doc("flight modes flown in order by every loop; absent = one pd mode"));
-    v.When(flight.HasBdot(), "a mode with law: bdot", [&] {
-      v(OptionalSection("bdot", flight.bdot).Doc("the B-dot law; required when a mode has law: bdot"));
+    v.When(flight.HasBdot(), "a mode with law: bdot or spin_up", [&] {
+      v(OptionalSection("bdot", flight.bdot).Doc("the B-dot law; required when a mode has law: bdot or spin_up"));
     });
     v(OptionalSection("unloading", flight.unloading).Doc("wheel-momentum unloading in pointing modes"));
     v.When(FliesLaw("quaternion_pd"), "controller.law or a mode with law: quaternion_pd", [&] {
       v(Section("quaternion_pd", quaternion_pd).Doc("the large-angle quaternion-feedback law's gains and target"));
+    });
+    v.When(FliesLaw("spin_up"), "a mode with law: spin_up", [&] {
+      v(Section("spin_up", spin_up).Doc("the wheel spin-up to the bias momentum (B-dot from section `bdot` alongside)"));
+    });
+    v.When(FliesLaw("momentum_bias"), "controller.law or a mode with law: momentum_bias", [&] {
+      v(Section("momentum_bias", momentum_bias).Doc("the pitch-momentum-bias pointing law's bias and gains"));
     });
     v.Group("penalty", "", [&] {
       v(String("reference", penalty_reference).Given(&penalty_reference_given)

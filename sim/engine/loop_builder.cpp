@@ -41,7 +41,9 @@ std::unique_ptr<ControlLaw> MakeLaw(const LoopBuildContext& b, const LoopConfig&
                                               std::isfinite(b.bdot_gain) ? b.bdot_gain : 0.0, period_s},
                                RodsOf(c.actuators),
                                c.quaternion_pd,
-                               b.inertia_kgm2};
+                               b.inertia_kgm2,
+                               c.spin_up,
+                               c.momentum_bias};
   if (!c.FliesFlightModes()) return c.controller.law->make(law_context);
   std::vector<ModeSpec> specs = c.flight.modes;
   if (specs.empty()) {  // only `unloading`: one mode flying controller.law (pd by default)
@@ -55,7 +57,10 @@ std::unique_ptr<ControlLaw> MakeLaw(const LoopBuildContext& b, const LoopConfig&
   // Unloading acts on a wheel: an ideal loop has none.
   std::optional<WheelUnloading> unloading;
   if (c.flight.unloading && !lc.ideal()) unloading.emplace(*c.flight.unloading, b.inertia_kgm2, b.mean_motion_rad_s);
-  auto law = std::make_unique<FlightModesLaw>(ModeSequencer(std::move(specs), period_s), std::move(laws), unloading);
+  // The wheel_at_bias exit's target is the spin-up's bias (the loader requires the mode to be spin_up).
+  const double bias_Nms = c.FliesLaw("spin_up") ? c.spin_up.bias_momentum_Nms : std::nan("");
+  auto law = std::make_unique<FlightModesLaw>(ModeSequencer(std::move(specs), period_s, bias_Nms), std::move(laws),
+                                              unloading);
   *modes = law.get();
   return law;
 }

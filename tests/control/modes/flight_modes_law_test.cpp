@@ -36,7 +36,8 @@ TEST(FlightModesLaw, BdotAsksNoTorqueThenPdRestartsAtTheSwitch) {
   ModeSpec detumble;
   detumble.name = "detumble";
   detumble.law = &LawNamed("bdot");
-  detumble.exit = RateExit{1.0 * kDegToRad, 0.0, RateFrame::kInertial};
+  detumble.exit.emplace();
+  detumble.exit->rate_below_rad_s = 1.0 * kDegToRad;
   ModeSpec point;
   point.name = "point";
   point.law = &LawNamed("pd");

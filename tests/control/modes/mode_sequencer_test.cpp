@@ -3,13 +3,19 @@
 //    sample below is j0 = floor(t*/T_s) + 1 (t* not on a sample), and the mode must end at
 //    j0 + for_s/T_s (the closed form, evaluated here with std::log, not by stepping);
 //  - scripted histories with a dip that is too short (the hold restarts), a max_duration exit, and
-//    the orbital-frame rate, whose answers are counted by hand in the comments.
+//    the orbital-frame rate, whose answers are counted by hand in the comments;
+//  - the acquisition exits on constructed histories: a wheel spinning up as h_w = h_b (1 − e^(−t/τ))
+//    reaches |h_w − h_b| ≤ f |h_b| at t* = τ ln(1/f), and a roll angle φ0 e^(−t/τ) (z_B off nadir by
+//    exactly |φ|) reaches the capture angle p at t* = τ ln(φ0/p); in both the first sample is
+//    floor(t*/T_s) + 1 and the exit that plus for_s/T_s (closed forms, std::log, not stepping).
 #include "control/modes/mode_sequencer.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "core/attitude.hpp"
+#include "core/constants.hpp"
 #include "core/input_error.hpp"
 
 namespace magsim {
@@ -19,7 +25,10 @@ ModeSpec Detumble(double below_rad_s, double for_s, RateFrame frame = RateFrame:
   ModeSpec m;
   m.name = "detumble";
   m.law = &LawNamed("bdot");
-  m.exit = RateExit{below_rad_s, for_s, frame};
+  m.exit.emplace();
+  m.exit->rate_below_rad_s = below_rad_s;
+  m.exit->for_s = for_s;
+  m.exit->frame = frame;
   return m;
 }
 
@@ -88,6 +97,102 @@ TEST(control_mode_sequencer, MaxDurationAndChainOfThree) {
   ASSERT_EQ(seq.history().size(), 3u);
   EXPECT_EQ(seq.history()[1].start_s, 50.0);
   EXPECT_EQ(seq.history()[1].end_s, 53.5);
+}
+
+ModeSpec SpinUp(double tolerance_fraction, double for_s) {
+  ModeSpec m;
+  m.name = "spin_up";
+  m.law = &LawNamed("spin_up");
+  m.exit.emplace();
+  m.exit->wheel_at_bias.emplace();
+  m.exit->wheel_at_bias->tolerance_fraction = tolerance_fraction;
+  m.exit->wheel_at_bias->for_s = for_s;
+  return m;
+}
+
+ModeSpec Capture(double pointing_rad, double rate_rad_s, double for_s) {
+  ModeSpec m;
+  m.name = "capture";
+  m.law = &LawNamed("momentum_bias");
+  m.exit.emplace();
+  m.exit->nadir_captured.emplace();
+  m.exit->nadir_captured->pointing_rad = pointing_rad;
+  m.exit->nadir_captured->rate_below_rad_s = rate_rad_s;
+  m.exit->nadir_captured->for_s = for_s;
+  return m;
+}
+
+TEST(control_mode_sequencer, WheelAtBiasEndsAtTheClosedFormSample) {
+  constexpr double kTs = 0.5, kBias = -0.4, kTau = 100.0, kFraction = 0.05, kHold = 60.0;
+  ModeSequencer seq({SpinUp(kFraction, kHold), Point()}, kTs, kBias);
+  const double t_star = kTau * std::log(1.0 / kFraction);  // 299.57… s, between samples
+  const long long j0 = static_cast<long long>(std::floor(t_star / kTs)) + 1;
+  const long long expected = j0 + static_cast<long long>(kHold / kTs);
+  long long exit = -1;
+  Measurement m;
+  // The rates never matter for this exit: they stay far above any rate threshold.
+  m.w_BI_B_rad_s = Eigen::Vector3d(1.0, 1.0, 1.0);
+  for (long long j = 0; j < 5000 && exit < 0; ++j) {
+    m.wheel_momentum_Nms = kBias * (1.0 - std::exp(-static_cast<double>(j) * kTs / kTau));
+    if (seq.Update(j, m)) exit = j;
+  }
+  EXPECT_EQ(exit, expected);
+  EXPECT_EQ(seq.history()[0].end_s, static_cast<double>(expected) * kTs);
+}
+
+TEST(control_mode_sequencer, WheelAtBiasHoldRestartsWhenTheWheelLeavesTheBand) {
+  // T_s = 1 s, hold 3 s, bias −1, band ±0.1: inside at 5..6, outside at 7 (overshoot to −1.2),
+  // inside from 8 on → held 3 s at sample 11.
+  ModeSequencer seq({SpinUp(0.1, 3.0), Point()}, 1.0, -1.0);
+  long long exit = -1;
+  Measurement m;
+  for (long long j = 0; j < 40 && exit < 0; ++j) {
+    m.wheel_momentum_Nms = j < 5 ? -0.5 : j == 7 ? -1.2 : -0.95;
+    if (seq.Update(j, m)) exit = j;
+  }
+  EXPECT_EQ(exit, 11);
+}
+
+TEST(control_mode_sequencer, NadirCapturedEndsAtTheClosedFormSampleAndNeedsTheRateToo) {
+  constexpr double kTs = 1.0, kPhi0 = 0.5, kTau = 400.0, kPointing = 5.0 * kDegToRad, kRate = 1e-3, kHold = 100.0;
+  ModeSequencer seq({Capture(kPointing, kRate, kHold), Point()}, kTs);
+  // A pure roll φ tilts z_B from nadir by exactly |φ|; yaw leaves z_B on nadir (not asked for).
+  const double t_star = kTau * std::log(kPhi0 / kPointing);  // 697.1… s
+  const long long j0 = static_cast<long long>(std::floor(t_star / kTs)) + 1;
+  // The rate is above the threshold at samples j0 + 10 … j0 + 19: the hold starts again at j0 + 20.
+  const long long expected = j0 + 20 + static_cast<long long>(kHold / kTs);
+  long long exit = -1;
+  Measurement m;
+  for (long long j = 0; j < 5000 && exit < 0; ++j) {
+    const double phi = kPhi0 * std::exp(-static_cast<double>(j) * kTs / kTau);
+    m.attitude_est_rad = Eigen::Vector3d(phi, 0.0, 0.7);
+    const bool spike = j >= j0 + 10 && j < j0 + 20;
+    m.w_BO_B_rad_s = Eigen::Vector3d(0.0, 0.0, spike ? 2.0 * kRate : 0.5 * kRate);
+    if (seq.Update(j, m)) exit = j;
+  }
+  EXPECT_EQ(exit, expected);
+}
+
+TEST(control_mode_sequencer, RateExitReadsTheMeasurementAsTheRateOverload) {
+  // The same scripted history through both Update forms ends the mode at the same sample.
+  ModeSequencer a({Detumble(0.1, 5.0, RateFrame::kOrbital), Point()}, 1.0);
+  ModeSequencer b({Detumble(0.1, 5.0, RateFrame::kOrbital), Point()}, 1.0);
+  long long exit_a = -1, exit_b = -1;
+  for (long long j = 0; j < 100; ++j) {
+    Measurement m;
+    m.w_BI_B_rad_s = Eigen::Vector3d(0.3, 0.0, 0.4);                    // |w_BI| = 0.5
+    m.w_BO_B_rad_s = Eigen::Vector3d(0.0, j < 20 ? 0.2 : 0.06, 0.08);   // |w_BO| 0.215 → 0.1 (not below) …
+    if (j >= 30) m.w_BO_B_rad_s = Eigen::Vector3d(0.0, 0.06, 0.0);     // … below from 30
+    if (exit_a < 0 && a.Update(j, m)) exit_a = j;
+    if (exit_b < 0 && b.Update(j, m.w_BI_B_rad_s.norm(), m.w_BO_B_rad_s.norm())) exit_b = j;
+  }
+  EXPECT_EQ(exit_a, 35);  // counted: below at 30 … 35, held 5 s at 35
+  EXPECT_EQ(exit_b, 35);
+}
+
+TEST(control_mode_sequencer, WheelAtBiasNeedsANegativeBias) {
+  EXPECT_THROW(ModeSequencer({SpinUp(0.05, 1.0), Point()}, 1.0), InputError);  // no bias given
+  EXPECT_NO_THROW(ModeSequencer({SpinUp(0.05, 1.0), Point()}, 1.0, -0.1));
 }
 
 TEST(control_mode_sequencer, RejectsDurationsOffTheSampleGrid) {

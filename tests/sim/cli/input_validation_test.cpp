@@ -491,8 +491,8 @@ TEST(LocatedMessages, PointingLawAndAllocationKeysExitWith2NamingTheKey) {
   const std::string run = "run " + ShellQuote(kPaperConfig) + " --check ";
   const std::string q = "--set controller.law=quaternion_pd ";
   ExpectRefused(RunMagsim(run + "--set controller.law=bdot", dir),
-                "controller.law = bdot: must be a pointing law (pd or quaternion_pd)", "detumbling law without modes");
-  ExpectRefused(RunMagsim(run + "--set controller.law=lqr", dir), "controller.law = lqr: must be one of bdot, pd, quaternion_pd",
+                "controller.law = bdot: must be a pointing law (pd, quaternion_pd or momentum_bias)", "detumbling law without modes");
+  ExpectRefused(RunMagsim(run + "--set controller.law=lqr", dir), "controller.law = lqr: must be one of bdot, pd, quaternion_pd, spin_up, momentum_bias",
                 "unknown law");
   ExpectRefused(RunMagsim(run + "--set quaternion_pd.k_1_s2=1e-4", dir),
                 "quaternion_pd: is used only with controller.law or a mode with law: quaternion_pd", "section without its law");
@@ -529,6 +529,51 @@ TEST(LocatedMessages, MagnetorquerOnlyKeysExitWith2NamingTheKey) {
                 "there is no wheel to unload (actuators.wheel.present: false)", "unloading without a wheel");
   ExpectRefused(RunMagsim(run + "--set actuators.wheel.present=maybe", dir),
                 "actuators.wheel.present = maybe: must be true or false", "present word");
+}
+
+TEST(LocatedMessages, MomentumBiasAcquisitionKeysExitWith2NamingTheKey) {
+  const TempDir dir;
+  const std::string run =
+      "run " + ShellQuote(std::string(MAGSIM_SOURCE_DIR) + "/configs/momentum_bias_acquisition.yaml") + " --check ";
+  // The shipped sequence with the spin-up mode's exit replaced.
+  const auto modes = [](const std::string& spin_up_exit, const std::string& last = "{name: p, law: momentum_bias}") {
+    return "--set " + ShellQuote("modes=[{name: d, law: bdot, exit: {rate_below_deg_s: 0.3}}, {name: s, law: spin_up, exit: " +
+                                 spin_up_exit + "}, " + last + "]");
+  };
+  ExpectRefused(RunMagsim(run + "--set spin_up.gain_1_s=20", dir), "spin_up.gain_1_s = 20: must be within (0, 10] 1/s", "spin-up gain");
+  ExpectRefused(RunMagsim(run + "--set spin_up.bias_momentum_Nms=0.1", dir),
+                "spin_up.bias_momentum_Nms = 0.1: must be within [-100, -1e-6] N·m·s", "positive bias");
+  ExpectRefused(RunMagsim(run + "--set momentum_bias.bias_momentum_Nms=-0.2", dir),
+                "momentum_bias.bias_momentum_Nms = -0.2: must equal spin_up.bias_momentum_Nms", "two biases");
+  ExpectRefused(RunMagsim(run + "--set momentum_bias.nutation_damping_Nms_rad=0.001", dir),
+                "momentum_bias.nutation_damping_Nms_rad = 0.001: must exceed 2 σ I_x I_z / (I_x + I_z) = 0.00177778", "gain condition");
+  ExpectRefused(RunMagsim(run + "--set momentum_bias.precession_rate_1_s=0.2", dir),
+                "momentum_bias.precession_rate_1_s = 0.2: must be within [0, 0.1] 1/s", "precession rate");
+  ExpectRefused(RunMagsim(run + "--set actuators.wheel.max_momentum_Nms=0.05", dir),
+                "momentum_bias_acquisition.yaml:47:22: spin_up.bias_momentum_Nms = -0.1: must be within actuators.wheel.max_momentum_Nms",
+                "bias beyond the wheel");
+  ExpectRefused(RunMagsim(run + "--set allocation.method=perpendicular", dir),
+                "allocation.method = perpendicular: must command the wheel", "allocation without the wheel");
+  ExpectRefused(RunMagsim(run + modes("{wheel_at_bias: {tolerance_fraction: 0.9}}"), dir),
+                "modes[1].exit.wheel_at_bias.tolerance_fraction = 0.9: must be within (0, 0.5]", "tolerance");
+  ExpectRefused(RunMagsim(run + modes("{wheel_at_bias: {for_s: 1.5}}"), dir),
+                "modes[1].exit.wheel_at_bias.for_s = 1.5: must be a whole multiple of the control period", "hold off the grid");
+  ExpectRefused(RunMagsim(run + modes("{wheel_at_bias: {}, rate_below_deg_s: 1}"), dir),
+                "modes[1].exit.rate_below_deg_s: is used only with modes[].exit without wheel_at_bias or nadir_captured",
+                "rate key beside another exit");
+  ExpectRefused(RunMagsim(run + modes("{wheel_at_bias: {}, nadir_captured: {pointing_deg: 5, rate_below_deg_s: 0.1}}"), dir),
+                "give one exit condition (wheel_at_bias or nadir_captured)", "two exits");
+  ExpectRefused(RunMagsim(run + modes("{nadir_captured: {rate_below_deg_s: 0.1}}"), dir),
+                "modes[1].exit.nadir_captured.pointing_deg = (empty): is required", "capture without its angle");
+  ExpectRefused(RunMagsim(run + modes("{nadir_captured: {pointing_deg: 200, rate_below_deg_s: 0.1}}"), dir),
+                "modes[1].exit.nadir_captured.pointing_deg = 200: must be within (0, 180] °", "capture angle");
+  ExpectRefused(RunMagsim(run + "--set " + ShellQuote("modes=[{name: d, law: bdot, exit: {wheel_at_bias: {}}}, {name: p, law: momentum_bias}]") +
+                              " --set spin_up=null",
+                          dir),
+                "modes[0].exit.wheel_at_bias = {}: ends a spin-up: the mode's law must be spin_up", "wheel exit on a bdot mode");
+  ExpectRefused(RunMagsim(run + "--set " + ShellQuote("modes=[{name: d, law: bdot, exit: {rate_below_deg_s: 0.3}}, {name: p, law: momentum_bias}]"),
+                          dir),
+                "spin_up: is used only with a mode with law: spin_up", "section without its law");
 }
 
 TEST(LocatedMessages, LongValuesAreQuotedToAbout80Bytes) {

@@ -89,7 +89,7 @@ TEST(FlightModes, BadKeysNameTheirRule) {
                 .find("pitch_offset needs I_x and I_z to differ"),
             std::string::npos);
   // Errors in the file itself carry its line and column.
-  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"}).find("modes[0].law = spin: must be one of bdot, pd, quaternion_pd"),
+  EXPECT_NE(ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"}).find("modes[0].law = spin: must be one of bdot, pd, quaternion_pd, spin_up, momentum_bias"),
             std::string::npos)
       << ErrorOf(kDetumble, {"modes=[{name: a, law: spin}]"});
 }

@@ -161,7 +161,9 @@ TEST(EngineStages, RegistryNamesAreTheConfigurationWords) {
   for (const AllocationMethod& m : kAllocationMethods) allocation.emplace_back(m.name);
   for (const ControlLawEntry& l : kControlLaws) laws.emplace_back(l.name);
   EXPECT_EQ(allocation, (std::vector<std::string>{"eq24", "least_squares", "cross_product", "perpendicular"}));
-  EXPECT_EQ(laws, (std::vector<std::string>{"bdot", "pd", "quaternion_pd"}));
+  EXPECT_EQ(laws, (std::vector<std::string>{"bdot", "pd", "quaternion_pd", "spin_up", "momentum_bias"}));
+  EXPECT_EQ(LawNamed("spin_up").role, LawRole::kDetumble);       // B-dot alongside, no unloading
+  EXPECT_EQ(LawNamed("momentum_bias").role, LawRole::kPointing);
   EXPECT_EQ(LawNamed("quaternion_pd").role, LawRole::kPointing);
   EXPECT_EQ(LawNamed("bdot").role, LawRole::kDetumble);
   EXPECT_EQ(LawNamed("pd").role, LawRole::kPointing);
