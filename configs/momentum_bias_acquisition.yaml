@@ -4,7 +4,11 @@
 #   detumble  B-dot (section `bdot`) until |w_BI_B| has stayed below 0.3 °/s for 5 min;
 #   spin_up   the wheel turns up to h_b = −0.1 N·m·s (along +orbit normal once captured) while B-dot
 #             removes the reaction from the body, until h_w has stayed within 2 % of h_b for 60 s;
-#   point     momentum_bias: roll/yaw through the bias by the x/z rods, pitch by the wheel.
+#   capture   momentum_bias: roll/yaw through the bias by the x/z rods, pitch by the wheel, until z_B
+#             has stayed within 5° of nadir with |w_BO_B| < 0.057 °/s for 10 min;
+#   point     the same law, for the rest of the run.
+# Wheel unloading (cross_product) holds h_w at the bias in capture and point: without it the rods'
+# y torque, which Eq. 24 gives to the wheel, leaves h_w at −0.19 N·m·s instead of −0.1.
 # Values no source fixes are marked "(chosen)". Measured times and errors: docs/flight_modes.md.
 
 epoch: 2016-01-01T00:00:00Z
@@ -37,6 +41,7 @@ modes:
   # A detumbled body follows the field's rotation at |w_BI| ≈ 2n = 0.13 °/s, so the threshold sits above it.
   - {name: detumble, law: bdot, exit: {rate_below_deg_s: 0.3, for_s: 300, frame: inertial}, max_duration_s: 10800}
   - {name: spin_up, law: spin_up, exit: {wheel_at_bias: {tolerance_fraction: 0.02, for_s: 60}}, max_duration_s: 3600}
+  - {name: capture, law: momentum_bias, exit: {nadir_captured: {pointing_deg: 5, rate_below_deg_s: 0.057, for_s: 600}}}
   - {name: point, law: momentum_bias}
 
 bdot:
@@ -55,6 +60,12 @@ momentum_bias:
   nutation_damping_Nms_rad: 0.02
   pitch_stiffness_Nm_rad: 1.0e-3 # (chosen) pitch ω_n = √(k_θ/I_y) = 0.024 rad/s
   pitch_damping_Nms_rad: 0.06    # (chosen) ζ = d_θ / (2 √(k_θ I_y)) = 0.71
+
+# (chosen) k_u = 1e-3 1/s: at 3e-4 the wheel is still 0.3 % off the bias after 6 h, at 1e-4 14 %
+# (measured), and the law's gains assume |h_w| = |h_b|.
+unloading:
+  gain_per_s: 1.0e-3
+  target_momentum_Nms: -0.1      # the bias
 
 actuators:
   rods:
