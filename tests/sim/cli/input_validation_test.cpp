@@ -549,8 +549,8 @@ TEST(LocatedMessages, MomentumBiasAcquisitionKeysExitWith2NamingTheKey) {
                 "momentum_bias.nutation_damping_Nms_rad = 0.001: must exceed 2 σ I_x I_z / (I_x + I_z) = 0.00177778", "gain condition");
   ExpectRefused(RunMagsim(run + "--set momentum_bias.precession_rate_1_s=0.2", dir),
                 "momentum_bias.precession_rate_1_s = 0.2: must be within [0, 0.1] 1/s", "precession rate");
-  ExpectRefused(RunMagsim(run + "--set actuators.wheel.max_momentum_Nms=0.05", dir),
-                "momentum_bias_acquisition.yaml:47:22: spin_up.bias_momentum_Nms = -0.1: must be within actuators.wheel.max_momentum_Nms",
+  ExpectRefused(RunMagsim(run + "--set actuators.wheel.max_momentum_Nms=0.05 --set unloading.target_momentum_Nms=0", dir),
+                "momentum_bias_acquisition.yaml:52:22: spin_up.bias_momentum_Nms = -0.1: must be within actuators.wheel.max_momentum_Nms",
                 "bias beyond the wheel");
   ExpectRefused(RunMagsim(run + "--set allocation.method=perpendicular", dir),
                 "allocation.method = perpendicular: must command the wheel", "allocation without the wheel");

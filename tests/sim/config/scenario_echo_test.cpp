@@ -52,6 +52,8 @@ TEST(ScenarioEcho, RerunningTheEchoReproducesEveryShippedScenario) {
   ExpectRerunReproduces(Config("wheel_unloading.yaml"), {"duration_s=600"});
   ExpectRerunReproduces(Config("cubesat_3u_disturbances.yaml"), {"duration_s=600"});
   ExpectRerunReproduces(Config("microsat_disturbances.yaml"), {"duration_s=600"});
+  // The acquisition exits and sections (spin_up, momentum_bias): 2 h reaches the capture mode.
+  ExpectRerunReproduces(Config("momentum_bias_acquisition.yaml"), {"duration_s=7200"});
   // Harris–Priester with its exponent by inclination, a facet list and a constant density.
   ExpectRerunReproduces(Config("microsat_disturbances.yaml"), {"duration_s=300", "environment.atmosphere=harris_priester"});
   ExpectRerunReproduces(Config("cubesat_3u_disturbances.yaml"),
@@ -80,7 +82,8 @@ TEST(ScenarioEcho, RerunningTheEchoReproducesEveryOrbitTypeAndSensorErrors) {
 }
 
 TEST(ScenarioEcho, TheEchoOfTheEchoIsTheSameText) {
-  for (const char* name : {"paper_maneuver.yaml", "detumble_then_point.yaml", "wheel_unloading.yaml", "cubesat_detumble.yaml"}) {
+  for (const char* name : {"paper_maneuver.yaml", "detumble_then_point.yaml", "wheel_unloading.yaml", "cubesat_detumble.yaml",
+                           "momentum_bias_acquisition.yaml"}) {
     const TempDir dir;
     const ScenarioConfig c = LoadScenarioConfig(Config(name));
     const std::string echo = dir.Write("echo.yaml", ScenarioYaml(c));
