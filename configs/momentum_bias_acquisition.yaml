@@ -61,7 +61,7 @@ momentum_bias:
   pitch_stiffness_Nm_rad: 1.0e-3 # (chosen) pitch ω_n = √(k_θ/I_y) = 0.024 rad/s
   pitch_damping_Nms_rad: 0.06    # (chosen) ζ = d_θ / (2 √(k_θ I_y)) = 0.71
 
-# (chosen) k_u = 1e-3 1/s: at 3e-4 the wheel is still 0.3 % off the bias after 6 h, at 1e-4 14 %
+# (chosen) k_u = 1e-3 1/s: at 3e-4 the wheel is still 0.4 % off the bias after 6 h, at 1e-4 15 %
 # (measured), and the law's gains assume |h_w| = |h_b|.
 unloading:
   gain_per_s: 1.0e-3
