@@ -8,6 +8,7 @@
 /// would otherwise leave it turning at Δh_w / I_y; B-dot removes that rate while the wheel turns up.
 /// Entering its mode starts the B-dot reading history again. Never throws after construction.
 #include "control/laws/bdot.hpp"
+#include "control/laws/bdot_law.hpp"
 #include "control/laws/control_law.hpp"
 #include "control/laws/momentum_bias.hpp"
 #include "control/laws/rod_limits.hpp"
@@ -23,9 +24,7 @@ class SpinUpLaw final : public ControlLaw {
 
  private:
   WheelSpinUpConfig spin_up_;
-  BdotParameters bdot_;
-  RodSet rods_;
-  BdotState state_;
+  BdotLaw bdot_;  ///< the rods' part: the bdot law itself, so both detumbling laws damp alike
 };
 
 }  // namespace magsim

@@ -14,3 +14,4 @@ magsim_add_test(control_laws_magnetic_only_test magnetic_only_test.cpp
 magsim_add_test(control_laws_momentum_bias_test momentum_bias_test.cpp
                 LIBS magsim_control_laws magsim_control magsim_dynamics magsim_orbits)
 magsim_add_test(control_laws_acquisition_exit_test acquisition_exit_test.cpp LIBS magsim_control_laws)
+magsim_add_test(control_laws_momentum_bias_stages_test momentum_bias_laws_test.cpp LIBS magsim_control_laws)
