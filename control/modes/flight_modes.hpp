@@ -4,14 +4,15 @@
 /// every control sample j from the estimated body rate, then the law of that mode runs — each mode
 /// has its own law, built from the registry (control/laws/law_registry.hpp):
 ///   detumbling laws (bdot)  no torque demand, a dipole commanded directly (the allocation passes it
-///                           through; the wheel holds its speed);
+///                           through; the wheel holds its speed); spin_up adds the wheel's spin-up
+///                           torque as T_c,y;
 ///   pointing laws (pd)      T_c, with the wheel unloading (control/laws/unloading.hpp) as an
 ///                           additive law: pitch_offset adds its reference offset to the command,
 ///                           cross_product adds its dumping dipole as m_direct (the rods' limits apply
 ///                           to the sum).
 /// Entering a mode restarts its law (Restart): the PD's filter as at t = 0 from the estimated
-/// attitude of that sample, B-dot's reading history. Inputs: Measurement::w_BI_B_rad_s and
-/// w_BO_B_rad_s for the exits, and what the laws read. Never throws after construction; no heap
+/// attitude of that sample, B-dot's reading history. Inputs: the Measurement for the exits (rates,
+/// wheel momentum, estimated attitude) and what the laws read. Never throws after construction; no heap
 /// allocation per sample.
 #include <memory>
 #include <optional>
