@@ -7,6 +7,9 @@
 ///                estimate and the field it allocates with. Everything the modes, the control law
 ///                and the allocation read comes from here; the plant and the metrics use the truth.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/attitude.hpp"
 
 namespace magsim {
 
@@ -48,5 +51,17 @@ struct Measurement {
   /// magnetometer reading (loop key `field`). NaN for a loop without an allocation.
   Eigen::Vector3d B_used_B_T{Eigen::Vector3d::Zero()};
 };
+
+/// R_BO (O → B) of the estimated attitude: R_BO_Nonlinear of attitude_est_rad (core/attitude.hpp).
+inline Eigen::Matrix3d EstimatedR_BO(const Measurement& m) {
+  const Eigen::Vector3d& a = m.attitude_est_rad;
+  return R_BO_Nonlinear(EulerAngles321{a.x(), a.y(), a.z()});
+}
+
+/// q_OB (B → O) of the estimated attitude: the quaternion of EstimatedR_BOᵀ. Read by the pointing
+/// laws that work relative to O and by the nadir-capture mode exit.
+inline Eigen::Quaterniond EstimatedQ_OB(const Measurement& m) {
+  return Eigen::Quaterniond(Eigen::Matrix3d(EstimatedR_BO(m).transpose()));
+}
 
 }  // namespace magsim

@@ -14,10 +14,6 @@
 
 namespace magsim {
 
-/// q_OB (B → O) from the estimated 3-2-1 angles of B relative to O in `m` (also read by the
-/// nadir-capture exit, control/modes/mode_sequencer.hpp).
-Eigen::Quaterniond EstimatedQ_OB(const Measurement& m);
-
 class MomentumBiasLaw final : public ControlLaw {
  public:
   /// Throws InputError for gains out of range (MomentumBiasPointingConfig::Validate).

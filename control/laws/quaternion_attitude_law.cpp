@@ -49,9 +49,8 @@ LawOutput QuaternionAttitudeLaw::Sample(const Measurement& m, const Eigen::Vecto
     // evaluated with O standing in for I: q_OR⁻¹ q_OB is the same q_RB (q_IR = q_IO q_OR), and with
     // w_OI_O = R_BOᵀ (w_BI_B − w_BO_B) the reference rate R_RO w_OI_O gives ω_e = w_BO_B exactly. One
     // matrix-to-quaternion conversion per sample instead of three.
-    const Eigen::Vector3d& a = m.attitude_est_rad;
-    const Eigen::Matrix3d R_BO = R_BO_Nonlinear(EulerAngles321{a.x(), a.y(), a.z()});
-    in.q_IB = Eigen::Quaterniond(Eigen::Matrix3d(R_BO.transpose()));  // q_OB
+    const Eigen::Matrix3d R_BO = EstimatedR_BO(m);
+    in.q_IB = Eigen::Quaterniond(Eigen::Matrix3d(R_BO.transpose()));  // q_OB, as EstimatedQ_OB(m)
     in.reference.q_IR = orbital_->q_OR();
     in.reference.w_RI_R_rad_s = R_RO_ * (R_BO.transpose() * (m.w_BI_B_rad_s - m.w_BO_B_rad_s));
   }

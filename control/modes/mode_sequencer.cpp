@@ -4,7 +4,6 @@
 #include <string>
 
 #include "control/laws/acquisition_exit.hpp"
-#include "control/laws/momentum_bias_law.hpp"
 #include "core/input_error.hpp"
 
 namespace magsim {
@@ -42,13 +41,6 @@ ModeSequencer::ModeSequencer(std::vector<ModeSpec> modes, double sample_period_s
   }
   history_.reserve(modes_.size());
   history_.push_back({0, 0.0});
-}
-
-bool ModeSequencer::Update(long long j, double rate_inertial_rad_s, double rate_orbital_rad_s) {
-  Measurement m;
-  m.w_BI_B_rad_s.x() = rate_inertial_rad_s;
-  m.w_BO_B_rad_s.x() = rate_orbital_rad_s;
-  return Update(j, m);
 }
 
 bool ModeSequencer::Update(long long j, const Measurement& measurement) {

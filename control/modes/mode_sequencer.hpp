@@ -104,8 +104,6 @@ struct ModeExit {
     check.Require(!(wheel_at_bias && nadir_captured), "nadir_captured", "give one exit condition (wheel_at_bias or nadir_captured)");
   }
 };
-/// The rate exit's former name (tests and callers that build a rate exit member by member).
-using RateExit = ModeExit;
 
 struct ModeSpec {
   std::string name;                  ///< unique, names the mode in logs and summaries
@@ -144,8 +142,6 @@ class ModeSequencer {
   /// estimated attitude); returns true when the mode changed at j (the new mode applies from j on).
   /// Samples must be given in order j = 0, 1, 2, …
   bool Update(long long sample, const Measurement& measurement);
-  /// The same with only the rates |w_BI_B|, |w_BO_B| of that sample [rad/s] (modes with rate exits).
-  bool Update(long long sample, double rate_inertial_rad_s, double rate_orbital_rad_s);
 
   std::size_t active() const { return active_; }
   const ModeSpec& active_spec() const { return modes_[active_]; }

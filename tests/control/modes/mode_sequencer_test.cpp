@@ -32,6 +32,14 @@ ModeSpec Detumble(double below_rad_s, double for_s, RateFrame frame = RateFrame:
   return m;
 }
 
+// A measurement whose rates have the magnitudes |w_BI_B| and |w_BO_B| [rad/s] (along x).
+Measurement Rates(double inertial_rad_s, double orbital_rad_s) {
+  Measurement m;
+  m.w_BI_B_rad_s.x() = inertial_rad_s;
+  m.w_BO_B_rad_s.x() = orbital_rad_s;
+  return m;
+}
+
 ModeSpec Point() {
   ModeSpec m;
   m.name = "point";
@@ -47,7 +55,7 @@ TEST(control_mode_sequencer, ExitAtClosedFormSampleForDecayingRate) {
   long long exit = -1;
   for (long long j = 0; j < 10000 && exit < 0; ++j) {
     const double w = kW0 * std::exp(-static_cast<double>(j) * kTs / kTau);
-    if (seq.Update(j, w, 99.0)) exit = j;
+    if (seq.Update(j, Rates(w, 99.0))) exit = j;
   }
   EXPECT_EQ(exit, expected_exit);
   ASSERT_EQ(seq.history().size(), 2u);
@@ -56,7 +64,7 @@ TEST(control_mode_sequencer, ExitAtClosedFormSampleForDecayingRate) {
   EXPECT_TRUE(std::isnan(seq.history()[1].end_s));
   EXPECT_EQ(seq.active(), 1u);
   // The last mode never ends.
-  for (long long j = expected_exit + 1; j < expected_exit + 100; ++j) EXPECT_FALSE(seq.Update(j, 0.0, 0.0));
+  for (long long j = expected_exit + 1; j < expected_exit + 100; ++j) EXPECT_FALSE(seq.Update(j, Rates(0.0, 0.0)));
 }
 
 TEST(control_mode_sequencer, ShortDipRestartsTheHold) {
@@ -66,15 +74,15 @@ TEST(control_mode_sequencer, ShortDipRestartsTheHold) {
   long long exit = -1;
   for (long long j = 0; j < 40 && exit < 0; ++j) {
     const bool below = (j >= 10 && j <= 12) || j >= 14;
-    if (seq.Update(j, below ? 0.5 : 2.0, 0.0)) exit = j;
+    if (seq.Update(j, Rates(below ? 0.5 : 2.0, 0.0))) exit = j;
   }
   EXPECT_EQ(exit, 17);
 }
 
 TEST(control_mode_sequencer, ZeroHoldExitsAtFirstSampleBelowAndThresholdIsStrict) {
   ModeSequencer seq({Detumble(1.0, 0.0), Point()}, 1.0);
-  EXPECT_FALSE(seq.Update(0, 1.0, 0.0));  // equal to the threshold is not below
-  EXPECT_TRUE(seq.Update(1, 0.999, 0.0));
+  EXPECT_FALSE(seq.Update(0, Rates(1.0, 0.0)));  // equal to the threshold is not below
+  EXPECT_TRUE(seq.Update(1, Rates(0.999, 0.0)));
 }
 
 TEST(control_mode_sequencer, MaxDurationAndChainOfThree) {
@@ -89,7 +97,7 @@ TEST(control_mode_sequencer, MaxDurationAndChainOfThree) {
   std::vector<long long> exits;
   for (long long j = 0; j < 300; ++j) {
     const double orbital = j >= 103 ? 0.05 : 1.0;
-    if (seq.Update(j, 1.0, orbital)) exits.push_back(j);
+    if (seq.Update(j, Rates(1.0, orbital))) exits.push_back(j);
   }
   ASSERT_EQ(exits.size(), 2u);
   EXPECT_EQ(exits[0], 100);
@@ -173,8 +181,9 @@ TEST(control_mode_sequencer, NadirCapturedEndsAtTheClosedFormSampleAndNeedsTheRa
   EXPECT_EQ(exit, expected);
 }
 
-TEST(control_mode_sequencer, RateExitReadsTheMeasurementAsTheRateOverload) {
-  // The same scripted history through both Update forms ends the mode at the same sample.
+TEST(control_mode_sequencer, RateExitReadsTheNormOfTheMeasuredRate) {
+  // The same scripted history as full rate vectors and as their norms alone ends the mode at the
+  // same sample.
   ModeSequencer a({Detumble(0.1, 5.0, RateFrame::kOrbital), Point()}, 1.0);
   ModeSequencer b({Detumble(0.1, 5.0, RateFrame::kOrbital), Point()}, 1.0);
   long long exit_a = -1, exit_b = -1;
@@ -184,7 +193,7 @@ TEST(control_mode_sequencer, RateExitReadsTheMeasurementAsTheRateOverload) {
     m.w_BO_B_rad_s = Eigen::Vector3d(0.0, j < 20 ? 0.2 : 0.06, 0.08);   // |w_BO| 0.215 → 0.1 (not below) …
     if (j >= 30) m.w_BO_B_rad_s = Eigen::Vector3d(0.0, 0.06, 0.0);     // … below from 30
     if (exit_a < 0 && a.Update(j, m)) exit_a = j;
-    if (exit_b < 0 && b.Update(j, m.w_BI_B_rad_s.norm(), m.w_BO_B_rad_s.norm())) exit_b = j;
+    if (exit_b < 0 && b.Update(j, Rates(m.w_BI_B_rad_s.norm(), m.w_BO_B_rad_s.norm()))) exit_b = j;
   }
   EXPECT_EQ(exit_a, 35);  // counted: below at 30 … 35, held 5 s at 35
   EXPECT_EQ(exit_b, 35);
