@@ -56,6 +56,20 @@ Eigen::Vector3d FieldSource::Field_I_T(const OrbitSample& s) const {
   return s.R_OI.transpose() * SimplifiedDipoleField_O(orbit_radius_m_, inclination_rad_, s.arg_latitude_rad);
 }
 
+void FieldSource::Field_I_T(std::span<const OrbitSample> samples, std::span<Eigen::Vector3d> B_I_T,
+                            std::vector<Eigen::Vector3d>& r_E_scratch) const {
+  MAGSIM_CHECK(samples.size() == B_I_T.size(), "one field per sample");
+  if (!harmonic_) {
+    for (std::size_t i = 0; i < samples.size(); ++i) B_I_T[i] = Field_I_T(samples[i]);
+    return;
+  }
+  r_E_scratch.resize(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) r_E_scratch[i] = samples[i].r_E_m;
+  // B_E first (into the output), then each rotated to I in place, as the single-sample path does.
+  harmonic_->evaluator().FieldEcefBatch(r_E_scratch, B_I_T);
+  for (std::size_t i = 0; i < samples.size(); ++i) B_I_T[i] = samples[i].R_IE * Eigen::Vector3d(B_I_T[i]);
+}
+
 std::string FieldSource::file() const { return harmonic_ ? harmonic_->model().source_path() : ""; }
 
 Eigen::Vector3d FieldSource::DegreeOneAtEpoch_nT() const {

@@ -4,7 +4,9 @@
 /// Eq. 15 (defined in the orbital frame). Coefficients are interpolated once, at the scenario epoch:
 /// over a run of hours the secular variation changes the field by < 0.01 nT.
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -43,6 +45,11 @@ class FieldSource {
   FieldSource(const FieldSpec& spec, const FieldRunContext& run, std::string_view model_key = "field.truth.model");
 
   Eigen::Vector3d Field_I_T(const OrbitSample& s) const;
+  /// B_I_T[i] = Field_I_T(samples[i]) for every i, bit for bit: a spherical-harmonic model through the
+  /// batch evaluator (which equals the single-point one, fieldmodels/spherical_harmonic.hpp), at a
+  /// fraction of the cost per point. `r_E_scratch` holds the positions (resized as needed).
+  void Field_I_T(std::span<const OrbitSample> samples, std::span<Eigen::Vector3d> B_I_T,
+                 std::vector<Eigen::Vector3d>& r_E_scratch) const;
   const FieldSpec& spec() const { return spec_; }
   /// Resolved coefficient file ("" for the simplified dipole).
   std::string file() const;

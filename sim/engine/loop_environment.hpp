@@ -4,6 +4,13 @@
 /// and at control samples the field of every distinct on-board model in I. A loop whose model is the
 /// truth reuses the truth sample. Built in place and never moved or copied: loops hold pointers to
 /// the per-step fields.
+///
+/// The orbit is a function of time alone, so Update computes it a block of steps ahead (kLookAheadSteps):
+/// the orbit samples of the block in order, then the truth field of the whole block, and the on-board
+/// models' fields at its control samples, through the batch field evaluator (bit for bit the values of
+/// one call per step, ~1/5 of the cost). Memory stays a block, whatever the duration. An error of the
+/// orbit (SGP4: decay) found ahead is thrown at the step it belongs to, as without the look-ahead.
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,8 +59,12 @@ class LoopEnvironment {
   /// The satellite's illuminated fraction ν ∈ [0, 1] at the current step (1 when the Sun is off).
   double illuminated_fraction() const { return illuminated_fraction_; }
 
-  /// Advances to step k (t = k·step): orbit sample and truth always, models when control_sample.
+  /// Advances to step k (t = k·step): orbit sample and truth always, models when control_sample
+  /// (which must be k % StepsPerControlSample() == 0, as the look-ahead computes them). k = 0, 1, 2, …
   void Update(long long k, bool control_sample);
+
+  /// Steps computed ahead in one block (a few tens of kB; the batch evaluator's 16 lanes many times).
+  static constexpr long long kLookAheadSteps = 256;
 
   OrbitPropagator& orbit() { return *orbit_; }
   const FieldSource& truth() const { return truth_; }
@@ -77,6 +88,20 @@ class LoopEnvironment {
   std::vector<Eigen::Vector3d> model_field_I_;
   OrbitSample sample_;
   Eigen::Vector3d v_I_m_s_{Eigen::Vector3d::Zero()};
+  OrbitState orbit_state_{};
+
+  // The look-ahead block: steps ahead_first_ … ahead_first_ + ahead_states_.size() − 1.
+  void FillAhead(long long first);
+  long long ahead_first_{0};
+  std::vector<OrbitState> ahead_states_;
+  std::vector<OrbitSample> ahead_samples_;
+  std::vector<Eigen::Vector3d> ahead_truth_I_;
+  std::vector<long long> ahead_control_index_;       ///< per step: its index among the control samples, or −1
+  std::vector<OrbitSample> ahead_control_samples_;  ///< the block's control samples, in order
+  std::vector<Eigen::Vector3d> ahead_models_I_;     ///< per model j: one field per control sample
+  std::vector<Eigen::Vector3d> r_E_scratch_;
+  std::exception_ptr ahead_error_;                  ///< the orbit's error at step ahead_error_step_
+  long long ahead_error_step_{-1};
   double time_s_{0.0};
   bool sun_enabled_{false};
   InterpolatedSun sun_track_;

@@ -19,6 +19,9 @@
 #include "sim/outputs/run_outputs.hpp"
 #include "sim/config/scenario_config.hpp"
 #include "tests/support/test_support.hpp"
+#include "tests/synthetic_tle.hpp"
+#include "orbits/orbit_propagator.hpp"
+#include "fieldmodels/frames.hpp"
 
 namespace magsim {
 namespace {
@@ -396,6 +399,93 @@ TEST(ClosedLoop, ScenariosThatNameNoModelFlyIgrf14) {
   a.Update(100, true);
   b.Update(100, true);
   EXPECT_EQ(a.B_true_I_T(), b.B_true_I_T());
+}
+
+// The look-ahead of LoopEnvironment (a block of steps computed at once, the truth and the models
+// through the batch evaluator) against an independent step-by-step computation: a second
+// propagator, R_OI, R_IE and the single-point field of each source at every step. Truth: the same
+// formulas evaluated one step at a time must give the same bits (the batch equals the single-point
+// evaluation, fieldmodels physics_test). Over three blocks and a part, with a control sample every
+// second step so that the models' fields come from the block's control samples only.
+TEST(LoopEnvironmentLookAhead, EqualsTheStepByStepComputationBitForBit) {
+  const ScenarioConfig c = Short({"controller.control_period_s=1.0", "duration_s=400"});
+  ASSERT_EQ(c.StepsPerControlSample(), 2);
+  ASSERT_GT(c.StepCount(), 3 * LoopEnvironment::kLookAheadSteps);
+  LoopEnvironment env(c);
+  const FieldSpec degree3{"IGRF12", FieldModelKind::kDegree, 3};
+  const FieldSpec simplified{"IGRF12", FieldModelKind::kSimplifiedDipole, 0};
+  const Eigen::Vector3d* B3 = env.ModelField_I(degree3, "loops[1].model.model");
+  const Eigen::Vector3d* Bs = env.ModelField_I(simplified, "loops[2].model.model");
+  const std::unique_ptr<OrbitPropagator> orbit = MakeOrbitPropagator(c.orbit, c.epoch);
+  const FieldRunContext run = FieldRunContextOf(c);
+  const FieldSource truth(c.field.truth, run), model3(degree3, run), model_s(simplified, run);
+  for (long long k = 0; k <= c.StepCount(); ++k) {
+    const bool control = k % 2 == 0;
+    env.Update(k, control);
+    const double t = static_cast<double>(k) * c.step_s;
+    const OrbitState s = orbit->At(t);
+    OrbitSample expected;
+    expected.r_I_m = s.r_I_m;
+    expected.R_OI = R_OI(s.r_I_m, s.v_I_m_s);
+    expected.R_IE = R_IE(GreenwichMeanSiderealAngle(c.epoch.PlusSeconds(t)));
+    expected.r_E_m = expected.R_IE.transpose() * s.r_I_m;
+    expected.arg_latitude_rad = s.arg_latitude_rad;
+    ASSERT_EQ(env.time_s(), t);
+    ASSERT_EQ(env.sample().r_I_m, expected.r_I_m) << k;
+    ASSERT_EQ(env.sample().r_E_m, expected.r_E_m) << k;
+    ASSERT_EQ(env.sample().R_OI, expected.R_OI) << k;
+    ASSERT_EQ(env.sample().R_IE, expected.R_IE) << k;
+    ASSERT_EQ(env.sample().arg_latitude_rad, expected.arg_latitude_rad) << k;
+    ASSERT_EQ(env.v_I_m_s(), s.v_I_m_s) << k;
+    ASSERT_EQ(env.B_true_I_T(), truth.Field_I_T(expected)) << k;
+    if (control) {
+      ASSERT_EQ(*B3, model3.Field_I_T(expected)) << k;
+      ASSERT_EQ(*Bs, model_s.Field_I_T(expected)) << k;
+      ASSERT_EQ(env.w_OI_O_rad_s(), orbit->AngularVelocity_OI_O(s)) << k;
+    }
+  }
+  // Out of order (only tests do it): a step behind the block starts a new block there.
+  env.Update(3, true);
+  EXPECT_EQ(env.time_s(), 3 * c.step_s);
+  EXPECT_EQ(*B3, model3.Field_I_T(env.sample()));
+}
+
+// An orbit error found ahead (SGP4 below the orbit shell) is thrown at the step it belongs to, not at
+// the start of the block that found it. The runaway twin of CBERS 2 leaves the shell a day into a run
+// from 2006-06-27T00:00 (tests/orbits/orbit_shell_test.cpp, hardening_test).
+TEST(LoopEnvironmentLookAhead, AnOrbitErrorAheadIsThrownAtItsOwnStep) {
+  const std::string entry = magsim_test::SyntheticTleEntry(0, " 91600+1");
+  const std::size_t l1 = entry.find('\n') + 1, l2 = entry.find('\n', l1) + 1;
+  ScenarioConfig c = LoadScenarioConfig(
+      kPaperConfig, {"epoch=2006-06-27T00:00:00Z", "duration_s=90000", "step_s=10", "controller.control_period_s=10", "output.log_interval_s=0",
+                     "orbit={type: tle, tle: ['" + entry.substr(l1, 69) + "', '" + entry.substr(l2, 69) + "']}"});
+  // Loading checks the orbit over the run (the error would come before any step), so the run is
+  // made longer after loading: the error can then only come from the propagation ahead.
+  c.duration_s = 100000;
+  // The first failing step, found by a propagator of its own, one step at a time.
+  const std::unique_ptr<OrbitPropagator> orbit = MakeOrbitPropagator(c.orbit, c.epoch);
+  long long failing = 0;
+  std::string message;
+  for (; failing <= c.StepCount(); ++failing) {
+    try {
+      orbit->At(static_cast<double>(failing) * c.step_s);
+    } catch (const InputError& e) {
+      message = e.what();
+      break;
+    }
+  }
+  ASSERT_FALSE(message.empty());
+  ASSERT_GT(failing % LoopEnvironment::kLookAheadSteps, 0);  // inside a block, not at its start
+  LoopEnvironment env(c);
+  // Steps up to the one before: fine, although the block that holds them reached the failing step.
+  for (long long k = 0; k < failing; ++k) env.Update(k, true);
+  EXPECT_EQ(env.time_s(), static_cast<double>(failing - 1) * c.step_s);
+  try {
+    env.Update(failing, true);
+    ADD_FAILURE() << "no error at the failing step";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
 }
 
 }  // namespace
