@@ -6,3 +6,9 @@ target_link_libraries(magsim_bench PRIVATE magsim_fieldmodels magsim_cli benchma
 target_link_libraries(magsim_bench PRIVATE magsim_montecarlo magsim_control_laws magsim_estimation magsim_sensors
                                            magsim_environment magsim_disturbances)
 target_compile_definitions(magsim_bench PRIVATE MAGSIM_SOURCE_DIR="${MAGSIM_SOURCE_DIR}")
+
+# The in-process comparator of the Python module's benchmark (python/bench/bench_python.py): only when
+# both the benchmarks and the Python module are built.
+if(MAGSIM_PYTHON_ENABLED)
+  add_subdirectory(python)
+endif()

@@ -11,67 +11,41 @@
 //                        like-for-like comparator of python/bench/bench_python.py; its points follow
 //                        that script's distribution (latitude, longitude, altitude uniform), not the
 //                        1024 ECEF points above. The input checks and the Python layer are not in it.
+// The set-up and timed passes of BM_FieldBatch and BM_FieldGeodeticNed are in field_bench_work.hpp,
+// shared with the in-process comparator of python/bench/bench_python.py (bench/python).
 // Ratios are computed by scripts/bench_table.py from the medians of repeated runs.
 #include <benchmark/benchmark.h>
 
 #include <GeographicLib/SphericalHarmonic.hpp>
 #include <cstdint>
-#include <cstdlib>
-#include <memory>
-#include <random>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
+#include "bench/field_bench_work.hpp"
 #include "core/constants.hpp"
-#include "fieldmodels/field_model.hpp"
-#include "fieldmodels/model_catalog.hpp"
-#include "fieldmodels/point_fields.hpp"
 
 namespace {
 
 using magsim::GaussCoefficients;
-
-constexpr int kPoints = 1024;
-
-const std::vector<Eigen::Vector3d>& Points() {
-  static const std::vector<Eigen::Vector3d> points = [] {
-    std::mt19937 rng(20261213);
-    std::uniform_real_distribution<double> radius(6.7e6, 7.4e6), unit(-1.0, 1.0);
-    std::vector<Eigen::Vector3d> p;
-    while (static_cast<int>(p.size()) < kPoints) {
-      Eigen::Vector3d v(unit(rng), unit(rng), unit(rng));
-      if (v.norm() < 0.1 || v.norm() > 1.0) continue;
-      p.push_back(v.normalized() * radius(rng));
-    }
-    return p;
-  }();
-  return points;
-}
-
-const GaussCoefficients& Coefficients() {
-  static const GaussCoefficients c = magsim::LoadModel("IGRF14")->At(2025.0);
-  return c;
-}
+using magsim::bench::FieldBenchCoefficients;
+using magsim::bench::FieldBenchPoints;
+using magsim::bench::kFieldBenchPoints;
 
 void BM_Field(benchmark::State& state) {
   const int degree = static_cast<int>(state.range(0));
-  const magsim::SphericalHarmonicField field(Coefficients(), degree);
-  const auto& points = Points();
+  const magsim::SphericalHarmonicField field(FieldBenchCoefficients(), degree);
+  const auto& points = FieldBenchPoints();
   std::size_t i = 0;
   for (auto _ : state) {
     Eigen::Vector3d B = field.FieldEcef(points[i]);
     benchmark::DoNotOptimize(B);
-    i = (i + 1) & (kPoints - 1);
+    i = (i + 1) & (kFieldBenchPoints - 1);
   }
   state.SetItemsProcessed(state.iterations());
 }
 
 void BM_GeographicLib(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));
-  const GaussCoefficients& c = Coefficients();
+  const GaussCoefficients& c = FieldBenchCoefficients();
   // GeographicLib's column-major layout: C(n, m) at m N − m(m − 1)/2 + n; S drops the m = 0 column.
   std::vector<double> C((N + 1) * (N + 2) / 2, 0.0), S(N * (N + 1) / 2, 0.0);
   for (int m = 0; m <= N; ++m) {
@@ -83,7 +57,7 @@ void BM_GeographicLib(benchmark::State& state) {
   }
   const double a = magsim::kGeomagneticReferenceRadius_m;
   const GeographicLib::SphericalHarmonic harmonic(C, S, N, a, GeographicLib::SphericalHarmonic::SCHMIDT);
-  const auto& points = Points();
+  const auto& points = FieldBenchPoints();
   std::size_t i = 0;
   for (auto _ : state) {
     double gx, gy, gz;
@@ -91,80 +65,28 @@ void BM_GeographicLib(benchmark::State& state) {
     harmonic(p.x(), p.y(), p.z(), gx, gy, gz);
     Eigen::Vector3d B(-a * gx, -a * gy, -a * gz);  // same output as BM_Field
     benchmark::DoNotOptimize(B);
-    i = (i + 1) & (kPoints - 1);
+    i = (i + 1) & (kFieldBenchPoints - 1);
   }
   state.SetItemsProcessed(state.iterations());
 }
 
 void BM_FieldBatch(benchmark::State& state) {
-  const int degree = static_cast<int>(state.range(0));
-  const magsim::SphericalHarmonicField field(Coefficients(), degree);
-  const auto& points = Points();
-  std::vector<Eigen::Vector3d> B(points.size());
-  for (auto _ : state) {
-    field.FieldEcefBatch(points, B);
-    benchmark::DoNotOptimize(B.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * kPoints);
-  state.counters["per_point"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kPoints, benchmark::Counter::kIsRate |
-                                                                                 benchmark::Counter::kInvert);
-}
-
-// NumPy's advice for a large array's data (numpy/core/src/multiarray/alloc.c does the same): the
-// whole 4 kB pages inside [p, p + bytes) may be backed by huge pages.
-void AdviseHugePages(void* p, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes < (std::size_t{4} << 20)) return;
-  const std::uintptr_t page = 4096, begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
-  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(p) + bytes;
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)p, (void)bytes;
-#endif
+  magsim::bench::FieldBatchWork work(static_cast<int>(state.range(0)));
+  for (auto _ : state) work.Pass();
+  const double points = static_cast<double>(state.iterations()) * static_cast<double>(work.points_per_pass());
+  state.SetItemsProcessed(static_cast<std::int64_t>(points));
+  state.counters["per_point"] = benchmark::Counter(points, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // magsim.field's default point count in python/bench/bench_python.py.
 constexpr std::size_t kGeodeticPoints = 1'000'000;
 
 void BM_FieldGeodeticNed(benchmark::State& state) {
-  const int degree = static_cast<int>(state.range(0));
-  magsim::GeomagneticField field(magsim::LoadModel("IGRF14"), magsim::FieldKind::kDegree, degree);
-  std::mt19937 rng(20261221);
-  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0), alt(300.0, 1000.0);
-  std::vector<double> lat_deg(kGeodeticPoints), lon_deg(kGeodeticPoints), alt_km(kGeodeticPoints);
-  for (std::size_t i = 0; i < kGeodeticPoints; ++i) {
-    lat_deg[i] = lat(rng);
-    lon_deg[i] = lon(rng);
-    alt_km[i] = alt(rng);
-  }
-  const double year = 2026.0;  // one decimal year for all points: a zero-stride column, as NumPy broadcasts it
-  const auto column = [](const std::vector<double>& v) {
-    return magsim::StridedDoubles{reinterpret_cast<const char*>(v.data()), sizeof(double)};
-  };
-  const magsim::FieldPoints points{magsim::PointCoordinates::kGeodetic, kGeodeticPoints,
-                                   {reinterpret_cast<const char*>(&year), 0}, column(lat_deg), column(lon_deg),
-                                   column(alt_km)};
-  for (auto _ : state) {
-    // A new, untouched output per call, as magsim.field returns a new array, allocated as NumPy
-    // allocates it: malloc, then (for 4 MiB or more) transparent huge pages asked for with madvise,
-    // which spares most page faults where the kernel's THP mode is "madvise".
-    const std::size_t bytes = 3 * kGeodeticPoints * sizeof(double);
-    const std::unique_ptr<double, decltype(&std::free)> ned_nT(static_cast<double*>(std::malloc(bytes)), &std::free);
-    AdviseHugePages(ned_nT.get(), bytes);
-    magsim::FieldAtPoints(field, points, [&](const magsim::PointFieldBlock& block) {
-      // As python/src/field_binding.cpp copies a block out: 3·n consecutive doubles, scaled to nT.
-      const double* B_N_T = block.B_N_T.data()->data();
-      double* out = ned_nT.get() + 3 * block.first;
-      for (std::size_t j = 0; j < 3 * block.B_N_T.size(); ++j) out[j] = B_N_T[j] * magsim::kNanoteslaPerTesla;
-    });
-    benchmark::DoNotOptimize(ned_nT.get());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kGeodeticPoints));
-  state.counters["per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * kGeodeticPoints,
-                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  magsim::bench::GeodeticNedWork work(static_cast<int>(state.range(0)), kGeodeticPoints);
+  for (auto _ : state) work.Pass();
+  const double points = static_cast<double>(state.iterations()) * static_cast<double>(work.points_per_pass());
+  state.SetItemsProcessed(static_cast<std::int64_t>(points));
+  state.counters["per_point"] = benchmark::Counter(points, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void Degrees(benchmark::internal::Benchmark* b) {
