@@ -141,7 +141,8 @@ print(f"  paired ratio magsim.field / in-process BM_FieldGeodeticNed/13 (like fo
 print(f"  paired ratio in-process BM_FieldGeodeticNed/13 / BM_FieldBatch/13: {spread(paired_cpp)}")
 print(f"  cross-check, magsim_bench in a subprocess afterwards (medians of {min(5, args.repetitions)} repetitions, "
       f"10⁶ points for the geodetic one): BM_FieldBatch/13 {gb_batch * 1e9:.1f} ns, BM_FieldGeodeticNed/13 "
-      f"{gb_geodetic * 1e9:.1f} ns; magsim.field's median / BM_FieldBatch/13 {fmt(m['py'] / gb_batch)}")
+      f"{gb_geodetic * 1e9:.1f} ns; in-process / subprocess medians {fmt(m['batch'] / gb_batch)} and "
+      f"{fmt(m['geodetic'] / gb_geodetic)}; magsim.field's median / BM_FieldBatch/13 {fmt(m['py'] / gb_batch)}")
 if args.field_only:
     raise SystemExit(0)
 
