@@ -37,6 +37,10 @@ constexpr double kCos[] = {1.0 / 24.0,
 
 }  // namespace
 
+// Two versions chosen at load time by the CPU: AVX2 doubles the lanes of the loop below. AVX2 alone,
+// not FMA, so that no multiply-add is fused and both versions round every operation alike: the
+// same bits (sincos_block_test runs whichever the machine picks; frames and field tests compare).
+__attribute__((target_clones("avx2", "default")))
 void SinCosBlock(std::size_t count, const double* x_rad, double* sin_x, double* cos_x) {
   for (std::size_t i = 0; i < count; ++i) {
     const double x = x_rad[i];
