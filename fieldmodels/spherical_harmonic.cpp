@@ -7,53 +7,26 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "fieldmodels/column_sweep.hpp"
 
 namespace magsim {
+namespace field_kernel {
+namespace {
+#include "fieldmodels/lane_geometry.inc"
+}  // namespace
+
+bool CpuHasAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+}  // namespace field_kernel
+
 namespace {
 
-// Output of the kernel for W lanes: spherical components plus the geometry needed to rotate them.
-template <int W>
-struct LaneField {
-  double B_r[W], B_theta[W], B_phi[W];
-  double cos_theta[W], sin_theta[W], cos_phi[W], sin_phi[W];
-};
+using field_kernel::LaneField;
+using field_kernel::SetUpGeometry;
 
-// Per-lane geometry: θ, φ as cosines/sines (no trig calls), x/r = sin θ cos φ, y/r = sin θ sin φ, a/r.
-template <int W>
-inline void SetUpGeometry(const double* x, const double* y, const double* z, LaneField<W>& out, double* xr,
-                          double* yr, double* ar) {
-  constexpr double a = kGeomagneticReferenceRadius_m;
-  for (int l = 0; l < W; ++l) {
-    const double rho2 = x[l] * x[l] + y[l] * y[l];
-    const double r = std::sqrt(rho2 + z[l] * z[l]);
-    const double rho = std::sqrt(rho2);
-    const double inv_r = 1.0 / r;
-    const bool off_axis = rho > 0.0;
-    const double inv_rho = off_axis ? 1.0 / rho : 0.0;
-    out.cos_theta[l] = z[l] * inv_r;
-    out.sin_theta[l] = rho * inv_r;
-    out.cos_phi[l] = off_axis ? x[l] * inv_rho : 1.0;  // on the axis: the basis of longitude 0
-    out.sin_phi[l] = y[l] * inv_rho;
-    xr[l] = x[l] * inv_r;
-    yr[l] = y[l] * inv_r;
-    ar[l] = a * inv_r;
-  }
-}
-
-// Both sweeps below compute, for each order m, six sums over the degrees n (ρ_n = (a/r)^(n+2),
-// Q = Q_n^m, Q' = Q_{n−1}^m, c = √(n² − m²)):
-//   Gn, Hn = Σ_n n ρ_n Q g/h      Gt, Ht = Σ_n ρ_n Q g/h      Gc, Hc = Σ_n c ρ_n Q' g/h
-// and then, with C_m + i S_m = (sin θ e^{iφ})^m and D_m + i E_m = sin^(m−1) θ e^{imφ},
-//   B_r = Σ_m (Gn + Gt) C_m + (Hn + Ht) S_m                         [Σ (n+1) ρ P (g cos + h sin)]
-//   B_θ = −Σ_{m≥1} (t Gn − Gc) D_m + (t Hn − Hc) E_m  + sin θ · G0
-//   B_φ = Σ_m m (Gt E_m − Ht D_m)
-// The B_θ form comes from the Schmidt identity sin θ dP_n^m/dθ = n cos θ P_n^m − c P_{n−1}^m, so that
-// dP_n^m/dθ = sin^(m−1) θ (n t Q − c Q'), finite at the poles for m ≥ 1. For m = 0 that identity would
-// divide by sin θ, so B_θ uses dP_n^0/dθ = −√(n(n+1)/2) P_n^1 instead: G0 = Σ_n ρ_n k_n g_n^0 Q_n^1.
-//
-// The degree N is a template parameter: with compile-time trip counts the short loops are unrolled
-// and their exits predicted (about 2× faster at degree 13, bench/field_bench.cpp).
-
+// The sums both sweeps compute and the field they give: fieldmodels/column_sweep.inc.
 // Row sweep, used for single points (W = 1): row by row in n, and within a row over all orders m,
 // so the three-term recursion is independent across m, one point's work vectorises across orders,
 // and no long dependency chain limits its speed.
@@ -156,123 +129,6 @@ void RowSweep(const SphericalHarmonicField::Tables& tb, const double* x, const d
   }
 }
 
-// The six sums of one order m ≥ 1 over n = m..N (ColumnSweep); with kWithG0 (m = 1) also G0.
-// Every sum starts from 0.0 and every product is associated as in RowSweep (0.0 + x is not folded
-// to x, since it turns −0 into +0), so that the batch equals the single-point evaluation bit for bit.
-template <int W, int N, bool kWithG0>
-inline void OrderSums(const SphericalHarmonicField::Tables& tb, int m, const double* cos_theta,
-                      const double (*pw)[W], double* Gn, double* Hn, double* Gt, double* Ht, double* Gc, double* Hc,
-                      double* G0) {
-  constexpr int kS = SphericalHarmonicField::kRowStride;
-  double Q1[W], Q2[W];
-  {
-    // n = m: Q_m^m is a constant and Q_{m−1}^m = 0.
-    const int k = m * kS + m;
-    const double q = tb.q_nn[m];
-    for (int l = 0; l < W; ++l) {
-      const double wq = pw[m][l] * q;
-      Gn[l] = 0.0 + wq * tb.g_n[k];
-      Hn[l] = 0.0 + wq * tb.h_n[k];
-      Gt[l] = 0.0 + wq * tb.g[k];
-      Ht[l] = 0.0 + wq * tb.h[k];
-      Gc[l] = Hc[l] = 0.0;
-      if constexpr (kWithG0) G0[l] += pw[m][l] * tb.k_g0[m] * q;
-      Q1[l] = q;
-      Q2[l] = 0.0;
-    }
-  }
-  for (int n = m + 1; n <= N; ++n) {
-    const int k = n * kS + m;
-    const double al = tb.alpha[k], be = tb.beta[k];
-    const double g = tb.g[k], h = tb.h[k], gn = tb.g_n[k], hn = tb.h_n[k], gc = tb.g_c[k], hc = tb.h_c[k];
-    for (int l = 0; l < W; ++l) {
-      const double q = al * cos_theta[l] * Q1[l] - be * Q2[l];
-      const double wq = pw[n][l] * q;
-      const double wq1 = pw[n][l] * Q1[l];
-      Q2[l] = Q1[l];
-      Q1[l] = q;
-      Gn[l] += wq * gn;
-      Hn[l] += wq * hn;
-      Gt[l] += wq * g;
-      Ht[l] += wq * h;
-      Gc[l] += wq1 * gc;
-      Hc[l] += wq1 * hc;
-      if constexpr (kWithG0) G0[l] += pw[n][l] * tb.k_g0[n] * q;
-    }
-  }
-}
-
-// Column sweep, used for batches (kBatchLanes points vectorised across lanes): the same sums as RowSweep,
-// but order by order (m outer, n inner), so the six sums of an order stay in registers instead of
-// being loaded and stored once per term; the recursion's dependency chain is hidden by the W lanes.
-// Q_n^1 of the m = 1 column also feeds the m = 0 part of B_θ (G0), which is complete before the
-// first order's B_θ term is subtracted, as in RowSweep.
-template <int W, int N>
-void ColumnSweep(const SphericalHarmonicField::Tables& tb, const double* x, const double* y, const double* z,
-                 LaneField<W>& out) {
-  constexpr int kS = SphericalHarmonicField::kRowStride;
-  double xr[W], yr[W], ar[W];
-  SetUpGeometry<W>(x, y, z, out, xr, yr, ar);
-  double pw[N + 1][W];  // (a/r)^(n+2)
-  for (int l = 0; l < W; ++l) pw[0][l] = ar[l] * ar[l];
-  for (int n = 1; n <= N; ++n) {
-    for (int l = 0; l < W; ++l) pw[n][l] = pw[n - 1][l] * ar[l];
-  }
-  double B_r[W], B_t[W], B_p[W], C[W], S[W], G0[W];
-  for (int l = 0; l < W; ++l) {
-    B_r[l] = B_t[l] = B_p[l] = G0[l] = S[l] = 0.0;
-    C[l] = 1.0;
-  }
-  // m = 0: only B_r (B_φ has a factor m; B_θ comes from G0), as Σ n ρ Q g + Σ ρ Q g like RowSweep.
-  {
-    double Q1[W], Q2[W], Gn0[W], Gt0[W];
-    for (int l = 0; l < W; ++l) {
-      Q1[l] = 1.0;  // Q_0^0
-      Q2[l] = Gn0[l] = Gt0[l] = 0.0;
-    }
-    for (int n = 1; n <= N; ++n) {
-      const int k = n * kS;
-      for (int l = 0; l < W; ++l) {
-        const double q = tb.alpha[k] * out.cos_theta[l] * Q1[l] - tb.beta[k] * Q2[l];
-        Q2[l] = Q1[l];
-        Q1[l] = q;
-        const double wq = pw[n][l] * q;
-        Gn0[l] += wq * tb.g_n[k];
-        Gt0[l] += wq * tb.g[k];
-      }
-    }
-    for (int l = 0; l < W; ++l) B_r[l] = Gn0[l] + Gt0[l];
-  }
-  for (int m = 1; m <= N; ++m) {
-    double D[W], E[W];
-    for (int l = 0; l < W; ++l) {
-      D[l] = out.cos_phi[l] * C[l] - out.sin_phi[l] * S[l];
-      E[l] = out.sin_phi[l] * C[l] + out.cos_phi[l] * S[l];
-      const double c_next = C[l] * xr[l] - S[l] * yr[l];
-      S[l] = S[l] * xr[l] + C[l] * yr[l];
-      C[l] = c_next;
-    }
-    double Gn[W], Hn[W], Gt[W], Ht[W], Gc[W], Hc[W];
-    if (m == 1) {
-      OrderSums<W, N, true>(tb, m, out.cos_theta, pw, Gn, Hn, Gt, Ht, Gc, Hc, G0);
-      for (int l = 0; l < W; ++l) B_t[l] = out.sin_theta[l] * G0[l];
-    } else {
-      OrderSums<W, N, false>(tb, m, out.cos_theta, pw, Gn, Hn, Gt, Ht, Gc, Hc, G0);
-    }
-    for (int l = 0; l < W; ++l) {
-      const double t = out.cos_theta[l];
-      B_r[l] += (Gn[l] + Gt[l]) * C[l] + (Hn[l] + Ht[l]) * S[l];
-      B_t[l] -= (t * Gn[l] - Gc[l]) * D[l] + (t * Hn[l] - Hc[l]) * E[l];
-      B_p[l] += m * (Gt[l] * E[l] - Ht[l] * D[l]);
-    }
-  }
-  for (int l = 0; l < W; ++l) {
-    out.B_r[l] = B_r[l];
-    out.B_theta[l] = B_t[l];
-    out.B_phi[l] = B_p[l];
-  }
-}
-
 template <int W>
 using Kernel = void (*)(const SphericalHarmonicField::Tables&, const double*, const double*, const double*,
                         LaneField<W>&);
@@ -281,20 +137,19 @@ template <std::size_t... Degrees>
 constexpr std::array<Kernel<1>, sizeof...(Degrees)> MakeRowKernels(std::index_sequence<Degrees...>) {
   return {&RowSweep<1, static_cast<int>(Degrees)>...};
 }
-template <int W, std::size_t... Degrees>
-constexpr std::array<Kernel<W>, sizeof...(Degrees)> MakeColumnKernels(std::index_sequence<Degrees...>) {
-  return {&ColumnSweep<W, static_cast<int>(Degrees)>...};
-}
-
 // Kernels for degrees 0..kMaxDegree (entry 0 is never used: the constructor requires degree ≥ 1).
 Kernel<1> SinglePointKernel(int degree) {
   static constexpr auto kKernels = MakeRowKernels(std::make_index_sequence<kMaxDegree + 1>{});
   return kKernels[degree];
 }
-template <int W>
-Kernel<W> BatchKernel(int degree) {
-  static constexpr auto kKernels = MakeColumnKernels<W>(std::make_index_sequence<kMaxDegree + 1>{});
-  return kKernels[degree];
+// The batch kernel for this CPU (fieldmodels/column_sweep.hpp: both give the same bits).
+field_kernel::BatchKernel ChosenBatchKernel(int degree) {
+  return field_kernel::CpuHasAvx2() ? field_kernel::Avx2BatchKernel(degree) : field_kernel::BaselineBatchKernel(degree);
+}
+
+field_kernel::KernelTables KernelTablesOf(const SphericalHarmonicField::Tables& t) {
+  return {t.g.data(), t.h.data(), t.alpha.data(), t.beta.data(), t.g_n.data(), t.h_n.data(),
+          t.g_c.data(), t.h_c.data(), t.q_nn.data(), t.k_g0.data()};
 }
 
 // Spherical (r̂, θ̂, φ̂) components → ECEF.
@@ -306,21 +161,20 @@ inline void ToEcef(double B_r, double B_t, double B_p, double ct, double st, dou
   Bz = B_r * ct - B_t * st;
 }
 
-constexpr int kBatchLanes = 16;
-
 // The batch loop of both FieldEcefBatch overloads: blocks of kBatchLanes points through the kernel.
 // load(i, x, y, z) reads point i; store(i, Bx, By, Bz) takes its field in ECEF. A short final block
 // repeats its last point so every lane holds a valid position.
 template <class Load, class Store>
 void RunBatch(const SphericalHarmonicField::Tables& tables, int degree, std::size_t count, Load load, Store store) {
-  constexpr int W = kBatchLanes;
-  const Kernel<W> kernel = BatchKernel<W>(degree);
+  constexpr int W = field_kernel::kBatchLanes;
+  const field_kernel::BatchKernel kernel = ChosenBatchKernel(degree);
+  const field_kernel::KernelTables kernel_tables = KernelTablesOf(tables);
   LaneField<W> f;
   double px[W], py[W], pz[W];
   for (std::size_t start = 0; start < count; start += W) {
     const std::size_t lanes = std::min<std::size_t>(W, count - start);
     for (int l = 0; l < W; ++l) load(start + std::min<std::size_t>(l, lanes - 1), px[l], py[l], pz[l]);
-    kernel(tables, px, py, pz, f);
+    kernel(kernel_tables, px, py, pz, f);
     for (std::size_t l = 0; l < lanes; ++l) {
       double Bx, By, Bz;
       ToEcef(f.B_r[l], f.B_theta[l], f.B_phi[l], f.cos_theta[l], f.sin_theta[l], f.cos_phi[l], f.sin_phi[l], Bx, By,

@@ -17,6 +17,7 @@
 
 #include "coefficients.hpp"
 #include "core/constants.hpp"
+#include "fieldmodels/column_sweep.hpp"
 
 namespace magsim {
 
@@ -49,7 +50,7 @@ class SphericalHarmonicField {
                       double* By_T, double* Bz_T) const;
 
   /// Row stride of the tables: kMaxDegree + 1 orders rounded up to even (zero padding).
-  static constexpr int kRowStride = (kMaxDegree + 2) & ~1;
+  static constexpr int kRowStride = field_kernel::kRowStride;
 
   /// Tables indexed by n·kRowStride + m (a row n is contiguous in m, padded with zeros).
   struct Tables {
@@ -60,6 +61,9 @@ class SphericalHarmonicField {
     std::vector<double> q_nn;          // Q_n^n, per n
     std::vector<double> k_g0;          // √(n(n+1)/2) g_n^0 [T], per n
   };
+
+  /// The tables, as the kernels read them (tests run each batch kernel on them).
+  const Tables& tables() const { return tables_; }
 
  private:
   int degree_;

@@ -17,6 +17,7 @@
 #include "fieldmodels/field_model.hpp"
 #include "fieldmodels/frames.hpp"
 #include "fieldmodels/model_catalog.hpp"
+#include "fieldmodels/column_sweep.hpp"
 #include "fieldmodels/spherical_harmonic.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -270,6 +271,50 @@ TEST(FieldPhysics, BatchEqualsSinglePointEvaluationBitForBit) {
         EXPECT_EQ(bits(bx[i]), bits(single.x())) << "degree " << degree << " i " << i;
         EXPECT_EQ(bits(by[i]), bits(single.y())) << "degree " << degree << " i " << i;
         EXPECT_EQ(bits(bz[i]), bits(single.z())) << "degree " << degree << " i " << i;
+      }
+    }
+  }
+}
+
+// The two compiled copies of the batch kernel (fieldmodels/column_sweep.hpp: baseline SSE2 and AVX2,
+// the second without FMA) against each other, bit for bit, on every output lane. Truth: invariant
+// (the same IEEE operations in the same order on each lane; the instruction set only changes how
+// many lanes one instruction carries). The test above checks whichever copy the CPU picks against
+// the single-point evaluation; this one checks the copy it does not pick too. Skipped on a CPU
+// without AVX2, where only the baseline copy ever runs.
+TEST(FieldPhysics, BatchKernelCopiesForEachInstructionSetGiveTheSameBits) {
+  if (!field_kernel::CpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2: only the baseline kernel runs";
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  constexpr int W = field_kernel::kBatchLanes;
+  for (int degree = 1; degree <= 13; ++degree) {
+    const SphericalHarmonicField field(Igrf14()->At(2023.7), degree);
+    const SphericalHarmonicField::Tables& t = field.tables();
+    const field_kernel::KernelTables tables{t.g.data(),   t.h.data(),   t.alpha.data(), t.beta.data(),
+                                            t.g_n.data(), t.h_n.data(), t.g_c.data(),   t.h_c.data(),
+                                            t.q_nn.data(), t.k_g0.data()};
+    std::mt19937 rng(300u + degree);
+    for (int block = 0; block < 64; ++block) {
+      double x[W], y[W], z[W];
+      for (int l = 0; l < W; ++l) {
+        const Eigen::Vector3d r = DrawLeo(rng);
+        x[l] = r.x();
+        y[l] = r.y();
+        z[l] = r.z();
+      }
+      if (block == 0) {  // both poles and the equatorial plane with z = ±0
+        x[0] = y[0] = 0.0, z[0] = 7000e3;
+        x[1] = y[1] = 0.0, z[1] = -7000e3;
+        x[2] = 7000e3, y[2] = 0.0, z[2] = -0.0;
+      }
+      field_kernel::LaneField<W> baseline{}, avx2{};
+      field_kernel::BaselineBatchKernel(degree)(tables, x, y, z, baseline);
+      field_kernel::Avx2BatchKernel(degree)(tables, x, y, z, avx2);
+      for (int l = 0; l < W; ++l) {
+        ASSERT_EQ(bits(baseline.B_r[l]), bits(avx2.B_r[l])) << "degree " << degree << " lane " << l;
+        ASSERT_EQ(bits(baseline.B_theta[l]), bits(avx2.B_theta[l])) << "degree " << degree << " lane " << l;
+        ASSERT_EQ(bits(baseline.B_phi[l]), bits(avx2.B_phi[l])) << "degree " << degree << " lane " << l;
+        ASSERT_EQ(bits(baseline.cos_theta[l]), bits(avx2.cos_theta[l]));
+        ASSERT_EQ(bits(baseline.sin_phi[l]), bits(avx2.sin_phi[l]));
       }
     }
   }
