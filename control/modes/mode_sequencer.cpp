@@ -52,14 +52,10 @@ bool ModeSequencer::Update(long long j, const Measurement& measurement) {
     const ModeExit& e = *m.exit;
     bool holds = false;
     if (e.wheel_at_bias) {
-      AcquisitionExitConfig a;
-      a.wheel_tolerance_fraction = e.wheel_at_bias->tolerance_fraction;
-      holds = SpinUpCondition(a, measurement.wheel_momentum_Nms, bias_momentum_Nms_);
+      holds = SpinUpCondition(e.wheel_at_bias->tolerance_fraction, measurement.wheel_momentum_Nms, bias_momentum_Nms_);
     } else if (e.nadir_captured) {
-      AcquisitionExitConfig a;
-      a.capture_pointing_rad = e.nadir_captured->pointing_rad;
-      a.capture_rate_rad_s = e.nadir_captured->rate_below_rad_s;
-      holds = CaptureCondition(a, EstimatedQ_OB(measurement), measurement.w_BO_B_rad_s);
+      holds = CaptureCondition(e.nadir_captured->pointing_rad, e.nadir_captured->rate_below_rad_s,
+                               EstimatedQ_OB(measurement), measurement.w_BO_B_rad_s);
     } else {
       const Eigen::Vector3d& w = e.frame == RateFrame::kInertial ? measurement.w_BI_B_rad_s : measurement.w_BO_B_rad_s;
       holds = w.norm() < e.rate_below_rad_s;

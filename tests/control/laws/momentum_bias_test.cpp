@@ -271,11 +271,9 @@ TEST(control_laws_momentum_bias, MagneticRollYawControlThroughTheBiasCapturesNad
   RigidBodyState s = StartInOrbit(orbit, EulerAngles321{10.0 * kDegToRad, 5.0 * kDegToRad, 20.0 * kDegToRad},
                                   Eigen::Vector3d::Zero(), -1.0);
   const double period = 2.0 * kPi / orbit.mean_motion_rad_s();
-  AcquisitionExitConfig exit;
-  exit.capture_pointing_rad = 0.5 * kDegToRad;
-  exit.capture_rate_rad_s = 1e-4;
-  exit.capture_hold_s = 600.0;
-  HoldCounter captured(exit.capture_hold_s, 1.0);
+  // Captured: z within 0.5° and |w_BO| < 1e-4 rad/s at every sample for 600 s (the sequencer's hold).
+  constexpr int kCaptureHoldSamples = 600;
+  int captured_since = -1;  // first sample of the current run of captured samples
   double capture_time = -1.0, worst_after = 0.0, max_rod = 0.0;
   const int steps = static_cast<int>(8.0 * period);
   for (int k = 0; k < steps; ++k) {
@@ -285,7 +283,12 @@ TEST(control_laws_momentum_bias, MagneticRollYawControlThroughTheBiasCapturesNad
     const AllocationResult a = AllocateEq24(out.T_c_B_Nm, B_B);
     max_rod = std::max(max_rod, a.m_B_Am2.cwiseAbs().maxCoeff());
     const double nadir_error = AxisPointingError_rad(rel.q_OB, Eigen::Vector3d::UnitZ());
-    if (capture_time < 0.0 && captured.Update(CaptureCondition(exit, rel.q_OB, rel.w_BO_B))) capture_time = k;
+    if (!CaptureCondition(0.5 * kDegToRad, 1e-4, rel.q_OB, rel.w_BO_B)) {
+      captured_since = -1;
+    } else if (captured_since < 0) {
+      captured_since = k;
+    }
+    if (capture_time < 0.0 && captured_since >= 0 && k - captured_since >= kCaptureHoldSamples) capture_time = k;
     if (k > 6.0 * period) worst_after = std::max(worst_after, nadir_error);
     s = plant.Step(s, a.m_B_Am2.cross(B_B) + GravityGradientTorque_B_Nm(J, rel.r_B_m), a.tau_wheel_Nm, 1.0);
   }
@@ -323,8 +326,10 @@ TEST(control_laws_momentum_bias, SpinUpFollowsTheRampThenTheExponentialAndKeepsT
   };
   constexpr double kDt = 0.5;  // 150 s is a step boundary: the clamp's kink falls between steps
   double worst = 0.0, worst_momentum = 0.0, worst_rate = 0.0;
-  AcquisitionExitConfig exit;
-  HoldCounter done(exit.wheel_hold_s, kDt);
+  // Spun up: within 5 % of the bias at every sample for 60 s (the sequencer's hold).
+  constexpr double kTolerance = 0.05, kHold_s = 60.0;
+  const int hold_samples = static_cast<int>(kHold_s / kDt);
+  int within_since = -1;
   double exit_time = -1.0;
   for (int k = 1; k <= 1600; ++k) {
     s = ContinuousStep(plant, s, (k - 1) * kDt, kDt, control);
@@ -332,16 +337,19 @@ TEST(control_laws_momentum_bias, SpinUpFollowsTheRampThenTheExponentialAndKeepsT
     worst_momentum = std::max(worst_momentum, plant.AngularMomentum_I_Nms(s).norm());
     // The body takes the reaction: I_y ω_y = −h_w (it started at rest).
     worst_rate = std::max(worst_rate, std::fabs(s.w_BI_B_rad_s.y() + s.wheel_momentum_Nms / kInertia_kgm2.y()));
-    if (exit_time < 0.0 && done.Update(SpinUpCondition(exit, s.wheel_momentum_Nms, c.bias_momentum_Nms))) {
-      exit_time = k * kDt;
+    if (!SpinUpCondition(kTolerance, s.wheel_momentum_Nms, c.bias_momentum_Nms)) {
+      within_since = -1;
+    } else if (within_since < 0) {
+      within_since = k;
     }
+    if (exit_time < 0.0 && within_since >= 0 && k - within_since >= hold_samples) exit_time = k * kDt;
   }
   EXPECT_LT(worst, 1e-12);
   EXPECT_LT(worst_momentum, 1e-13);
   EXPECT_LT(worst_rate, 1e-14);
   // Exit: within 5 % (0.025 N·m·s) from t = t1 + ln(0.2/0.025)/k = 150 + 207.94 s, held 60 s.
   const double enter = 150.0 + std::log(0.2 / 0.025) / c.gain_1_s;
-  EXPECT_NEAR(exit_time, std::ceil(enter / kDt) * kDt + exit.wheel_hold_s, 1e-9);
+  EXPECT_NEAR(exit_time, std::ceil(enter / kDt) * kDt + kHold_s, 1e-9);
 }
 
 TEST(control_laws_momentum_bias, SpinUpTorqueIsClampedToTheRateLimit) {
