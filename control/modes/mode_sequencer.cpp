@@ -29,7 +29,10 @@ ModeSequencer::ModeSequencer(std::vector<ModeSpec> modes, double sample_period_s
         throw InputError("modes." + ClipForMessage(m.name) + ".exit.wheel_at_bias: needs spin_up.bias_momentum_Nms < 0");
       }
       t.hold = WholeMultiple(m.exit->hold_s(), period_s_);
-      if (t.hold < 0) throw InputError("modes." + ClipForMessage(m.name) + ".exit.for_s: must be a whole multiple of the control period");
+      if (t.hold < 0) {
+        throw InputError("modes." + ClipForMessage(m.name) + ".exit." + m.exit->hold_key() +
+                         ": must be a whole multiple of the control period");
+      }
     }
     if (std::isfinite(m.max_duration_s)) {
       t.max = WholeMultiple(m.max_duration_s, period_s_);

@@ -81,6 +81,10 @@ struct ModeExit {
   bool IsRate() const { return !wheel_at_bias && !nadir_captured; }
   /// The hold of whichever condition this is [s].
   double hold_s() const { return wheel_at_bias ? wheel_at_bias->for_s : nadir_captured ? nadir_captured->for_s : for_s; }
+  /// The key of hold_s() under the exit, for messages.
+  const char* hold_key() const {
+    return wheel_at_bias ? "wheel_at_bias.for_s" : nadir_captured ? "nadir_captured.for_s" : "for_s";
+  }
 
   template <class V>
   void Describe(V& v) {

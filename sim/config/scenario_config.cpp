@@ -53,9 +53,7 @@ void ValidateModes(const ScenarioConfig& c, const schema::Checker& check) {
       check.Fail(at + ".exit", "every mode but the last needs exit {rate_below_deg_s, for_s, frame} and/or max_duration_s");
     }
     if (m.exit) {
-      const char* const hold_key = m.exit->wheel_at_bias ? ".exit.wheel_at_bias.for_s"
-                                   : m.exit->nadir_captured ? ".exit.nadir_captured.for_s" : ".exit.for_s";
-      check.Require(OnSampleGrid(m.exit->hold_s(), period_s), at + hold_key, period_rule);
+      check.Require(OnSampleGrid(m.exit->hold_s(), period_s), at + ".exit." + m.exit->hold_key(), period_rule);
       // The wheel's target is the spin-up's bias: the exit belongs to a spin_up mode.
       if (m.exit->wheel_at_bias) {
         check.Require(m.law->name == "spin_up", at + ".exit.wheel_at_bias",
