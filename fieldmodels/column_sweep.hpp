@@ -29,7 +29,6 @@ struct LaneField {
   double cos_theta[W], sin_theta[W], cos_phi[W], sin_phi[W];
 };
 
-
 using BatchKernel = void (*)(const KernelTables& tables, const double* x_m, const double* y_m, const double* z_m,
                              LaneField<kBatchLanes>& out);
 

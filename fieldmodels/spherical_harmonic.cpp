@@ -147,11 +147,6 @@ field_kernel::BatchKernel ChosenBatchKernel(int degree) {
   return field_kernel::CpuHasAvx2() ? field_kernel::Avx2BatchKernel(degree) : field_kernel::BaselineBatchKernel(degree);
 }
 
-field_kernel::KernelTables KernelTablesOf(const SphericalHarmonicField::Tables& t) {
-  return {t.g.data(), t.h.data(), t.alpha.data(), t.beta.data(), t.g_n.data(), t.h_n.data(),
-          t.g_c.data(), t.h_c.data(), t.q_nn.data(), t.k_g0.data()};
-}
-
 // Spherical (r̂, θ̂, φ̂) components → ECEF.
 inline void ToEcef(double B_r, double B_t, double B_p, double ct, double st, double cp, double sp, double& Bx,
                    double& By, double& Bz) {
@@ -165,10 +160,9 @@ inline void ToEcef(double B_r, double B_t, double B_p, double ct, double st, dou
 // load(i, x, y, z) reads point i; store(i, Bx, By, Bz) takes its field in ECEF. A short final block
 // repeats its last point so every lane holds a valid position.
 template <class Load, class Store>
-void RunBatch(const SphericalHarmonicField::Tables& tables, int degree, std::size_t count, Load load, Store store) {
+void RunBatch(const field_kernel::KernelTables& kernel_tables, int degree, std::size_t count, Load load, Store store) {
   constexpr int W = field_kernel::kBatchLanes;
   const field_kernel::BatchKernel kernel = ChosenBatchKernel(degree);
-  const field_kernel::KernelTables kernel_tables = KernelTablesOf(tables);
   LaneField<W> f;
   double px[W], py[W], pz[W];
   for (std::size_t start = 0; start < count; start += W) {
@@ -220,6 +214,12 @@ SphericalHarmonicField::SphericalHarmonicField(const GaussCoefficients& coeffici
   }
 }
 
+field_kernel::KernelTables SphericalHarmonicField::kernel_tables() const {
+  const Tables& t = tables_;
+  return {t.g.data(), t.h.data(), t.alpha.data(), t.beta.data(), t.g_n.data(), t.h_n.data(),
+          t.g_c.data(), t.h_c.data(), t.q_nn.data(), t.k_g0.data()};
+}
+
 Eigen::Vector3d SphericalHarmonicField::FieldEcef(const Eigen::Vector3d& r_E_m) const {
   LaneField<1> f;
   SinglePointKernel(degree_)(tables_, &r_E_m.x(), &r_E_m.y(), &r_E_m.z(), f);
@@ -238,7 +238,7 @@ SphericalField SphericalHarmonicField::FieldSpherical(const Eigen::Vector3d& r_E
 void SphericalHarmonicField::FieldEcefBatch(std::size_t count, const double* x, const double* y, const double* z,
                                             double* Bx, double* By, double* Bz) const {
   RunBatch(
-      tables_, degree_, count,
+      kernel_tables(), degree_, count,
       [&](std::size_t i, double& px, double& py, double& pz) {
         px = x[i];
         py = y[i];
@@ -255,7 +255,7 @@ void SphericalHarmonicField::FieldEcefBatch(std::span<const Eigen::Vector3d> r_E
                                             std::span<Eigen::Vector3d> B_E_T) const {
   MAGSIM_CHECK(r_E_m.size() == B_E_T.size(), "one output per position");
   RunBatch(
-      tables_, degree_, r_E_m.size(),
+      kernel_tables(), degree_, r_E_m.size(),
       [&](std::size_t i, double& px, double& py, double& pz) {
         px = r_E_m[i].x();
         py = r_E_m[i].y();

@@ -62,8 +62,9 @@ class SphericalHarmonicField {
     std::vector<double> k_g0;          // √(n(n+1)/2) g_n^0 [T], per n
   };
 
-  /// The tables, as the kernels read them (tests run each batch kernel on them).
-  const Tables& tables() const { return tables_; }
+  /// The tables as the batch kernels read them (plain pointers into this object: valid while it
+  /// lives unchanged). FieldEcefBatch passes them to the kernel; tests run each kernel copy on them.
+  field_kernel::KernelTables kernel_tables() const;
 
  private:
   int degree_;

@@ -8,7 +8,7 @@
 /// The orbit is a function of time alone, so Update computes it a block of steps ahead (kLookAheadSteps):
 /// the orbit samples of the block in order, then the truth field of the whole block, and the on-board
 /// models' fields at its control samples, through the batch field evaluator (bit for bit the values of
-/// one call per step, ~1/5 of the cost). Memory stays a block, whatever the duration. An error of the
+/// one call per step, at 0.57 of its cost per point with the AVX2 kernel, docs/performance.md). Memory stays a block, whatever the duration. An error of the
 /// orbit (SGP4: decay) found ahead is thrown at the step it belongs to, as without the look-ahead.
 #include <exception>
 #include <memory>
@@ -59,8 +59,9 @@ class LoopEnvironment {
   /// The satellite's illuminated fraction ν ∈ [0, 1] at the current step (1 when the Sun is off).
   double illuminated_fraction() const { return illuminated_fraction_; }
 
-  /// Advances to step k (t = k·step): orbit sample and truth always, models when control_sample
-  /// (which must be k % StepsPerControlSample() == 0, as the look-ahead computes them). k = 0, 1, 2, …
+  /// Advances to step k (t = k·step): orbit sample and truth always, models when control_sample.
+  /// The look-ahead holds the models' fields at k % StepsPerControlSample() == 0; a control sample
+  /// elsewhere (only tests ask for one) evaluates them on the spot. Fastest for k = 0, 1, 2, …
   void Update(long long k, bool control_sample);
 
   /// Steps computed ahead in one block (a few tens of kB; the batch evaluator's 16 lanes many times).

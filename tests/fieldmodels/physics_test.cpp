@@ -288,10 +288,7 @@ TEST(FieldPhysics, BatchKernelCopiesForEachInstructionSetGiveTheSameBits) {
   constexpr int W = field_kernel::kBatchLanes;
   for (int degree = 1; degree <= 13; ++degree) {
     const SphericalHarmonicField field(Igrf14()->At(2023.7), degree);
-    const SphericalHarmonicField::Tables& t = field.tables();
-    const field_kernel::KernelTables tables{t.g.data(),   t.h.data(),   t.alpha.data(), t.beta.data(),
-                                            t.g_n.data(), t.h_n.data(), t.g_c.data(),   t.h_c.data(),
-                                            t.q_nn.data(), t.k_g0.data()};
+    const field_kernel::KernelTables tables = field.kernel_tables();
     std::mt19937 rng(300u + degree);
     for (int block = 0; block < 64; ++block) {
       double x[W], y[W], z[W];
